@@ -1,0 +1,37 @@
+# granular-avalanches: the two commands a fresh clone needs are `make demo`
+# and `make test`; each sets up what it needs first.
+SHELL   := /bin/bash
+PY      ?= python3
+VENV    := .venv
+VPY     := $(VENV)/bin/python
+STAMP   := $(VENV)/.installed
+NP      ?= 2
+
+.PHONY: setup plugins test demo bench sweep clean
+
+setup: $(STAMP) plugins
+
+# The venv and the pinned packages; redone only when the pins change.
+$(STAMP): pyproject.toml requirements.lock
+	test -x $(VPY) || $(PY) -m venv $(VENV)
+	$(VPY) -m pip install --quiet --disable-pip-version-check -r requirements.lock
+	$(VPY) -m pip install --quiet --disable-pip-version-check --no-deps -e .
+	$(VPY) -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])' > $(VENV)/.purelib
+	echo 'import workflows.lammps_env as _ga; _ga.make_mpi_visible()' > $$(cat $(VENV)/.purelib)/granular_avalanches_mpi.pth
+	touch $@
+
+plugins: $(STAMP)
+	@$(MAKE) --no-print-directory -s -C lammps_plugins VENV=../$(VENV) all
+
+test: setup
+	$(VENV)/bin/pytest -q
+
+demo: setup
+	$(VPY) -m workflows.validation
+
+bench: setup
+	$(VPY) bench/bench_rotation_retard.py
+
+clean:
+	$(MAKE) -C lammps_plugins clean
+	rm -rf out .pytest_cache

@@ -1,0 +1,39 @@
+# Builds one <name>plugin.so per style folder, with the venv's MPICH compiler
+# wrapper against the headers the lammps wheel ships (see ../shared/DESIGN.md).
+VENV    ?= ../.venv
+PYTHON  := $(VENV)/bin/python
+CXX     := $(VENV)/bin/mpicxx
+BUILD   := build
+PURELIB := $(shell $(PYTHON) -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])')
+LMPINC  := $(PURELIB)/lammps/include/lammps
+VERSION := $(shell sed -n 's/^version = "\(.*\)"/\1/p' ../pyproject.toml)
+CXXFLAGS := -std=c++17 -O2 -fPIC -DLAMMPS_SMALLBIG -Wall -Wextra -Wno-unused-parameter \
+            -I$(LMPINC) -I$(VENV)/include -I$(BUILD)
+
+PLUGINS := $(BUILD)/rotationretardplugin.so
+
+all: $(PLUGINS)
+
+# LAMMPS compares this string with its own; take it from the installed lmp.
+$(BUILD)/lammps_version.h: $(PURELIB)/lammps/liblammps.so
+	@mkdir -p $(BUILD)
+	@v=$$($(VENV)/bin/lmp -h | sed -n 's/.*Simulator - \([0-9]* [A-Za-z]* [0-9]*\).*/\1/p' | head -n1); \
+	  test -n "$$v" || { echo "cannot read the LAMMPS version from $(VENV)/bin/lmp -h" >&2; exit 1; }; \
+	  printf '#define LAMMPS_VERSION "%s"\n#define GRANULAR_AVALANCHES_VERSION "v%s"\n' "$$v" "$(VERSION)" > $@.tmp && mv $@.tmp $@
+
+ROTATION_RETARD_SRC := rotation_retard/fix_rotation_retard.cpp rotation_retard/rotation_retard_plugin.cpp
+$(BUILD)/rotationretardplugin.so: $(ROTATION_RETARD_SRC) rotation_retard/*.h plugin_api.h $(BUILD)/lammps_version.h
+	$(CXX) $(CXXFLAGS) -shared -o $@.tmp $(ROTATION_RETARD_SRC) && mv $@.tmp $@
+
+# Stand-alone test of the retarding law (no LAMMPS).
+$(BUILD)/test_retard_law: rotation_retard/test_retard_law.cpp rotation_retard/retard_law.h
+	@mkdir -p $(BUILD)
+	g++ -std=c++17 -O2 -Wall -Wextra -o $@ $<
+
+unit: $(BUILD)/test_retard_law
+	$(BUILD)/test_retard_law
+
+clean:
+	rm -rf $(BUILD)
+
+.PHONY: all unit clean

@@ -1,0 +1,73 @@
+/* fix rotation/retard: LAMMPS glue around RetardLaw (retard_law.h).
+ * It gathers each particle's contacts (pair neighbours in overlap plus the
+ * contacts reported by the named wall/gran fixes), chooses the ball-ball or
+ * ball-wall parameter set, and applies the law to omega at end of step.
+ * See doc/fix_rotation_retard.rst. */
+
+#ifndef GRANULAR_AVALANCHES_FIX_ROTATION_RETARD_H
+#define GRANULAR_AVALANCHES_FIX_ROTATION_RETARD_H
+
+#include "fix.h"
+#include "retard_law.h"
+
+#include <string>
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class FixRotationRetard : public Fix {
+ public:
+  FixRotationRetard(class LAMMPS *, int, char **);
+  ~FixRotationRetard() override;
+  int setmask() override;
+  void init() override;
+  void init_list(int, class NeighList *) override;
+  void setup(int) override;
+  void end_of_step() override;
+  double compute_vector(int) override;
+
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  int pack_restart(int, double *) override;
+  void unpack_restart(int, int) override;
+  int size_restart(int) override;
+  int maxsize_restart() override;
+
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
+  double memory_usage() override;
+
+  // columns of the per-atom output array
+  enum { CONTACTS, WALL_CONTACTS, COEFF_K, LAMBDA, STATE, NCOLS };
+
+ private:
+  RetardLaw::Params ball_ball, ball_wall;
+  std::vector<std::string> wall_ids;
+  std::vector<Fix *> walls;
+  class NeighList *list;
+
+  double **peratom;    // NCOLS columns; STATE is the persistent part
+  // per-contact sums, sized for owned + ghost atoms (reverse comm)
+  int nmax_sums;
+  double *sum_count, *sum_vrel, *sum_vshear;
+
+  // local parts of the global vector, reduced on demand
+  double local_rolling, local_contacts, local_group, local_removed;
+  bool vector_reduced;
+  double global_vector[3];
+
+  void parse_set(const char *name, int &iarg, int narg, char **arg, RetardLaw::Params &p);
+  double parse_value(const char *set, const char *key, const char *text, bool allow_negative);
+  void accumulate_pair_contacts();
+  void accumulate_wall_contacts();
+  void evaluate(bool apply);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif

@@ -1,0 +1,65 @@
+/* The contact-count rotation retarder of Teufelsbauer et al., as used in
+ * study 001 (seeds/001_86bcd73ff6da0025.txt, section 2, eqs. 2-3):
+ *
+ *   k      = 1 / (1 + c^zeta)               retarding coefficient
+ *   lambda = k_v * v_s + lambda_c           retarding time        (eq. 3)
+ *   omega <- k^(dt/lambda) * omega          per time step         (eq. 2)
+ *
+ * plus the sliding/rolling hysteresis on the relative speed (v_sr, v_rs).
+ * This header knows nothing of LAMMPS so the law can be tested alone
+ * (rotation_retard/test_retard_law.cpp). Conventions for the infinite and
+ * zero values of the study's tables are fixed here and documented in
+ * doc/fix_rotation_retard.rst. */
+
+#ifndef GRANULAR_AVALANCHES_RETARD_LAW_H
+#define GRANULAR_AVALANCHES_RETARD_LAW_H
+
+#include <cmath>
+#include <limits>
+
+namespace RetardLaw {
+
+constexpr double INF = std::numeric_limits<double>::infinity();
+
+// One parameter set of the study's Tables 1-2 (ball-ball or ball-wall).
+struct Params {
+  double zeta = 0.0;        // contact influence (the tables' chi)
+  double kv = 0.0;          // shear retarding coefficient [s^2/m]
+  double lambda_c = INF;    // velocity-independent retarding time [s]
+  double vstart = 0.0;      // sliding -> rolling threshold v_sr [m/s]
+  double vstop = 0.0;       // rolling -> sliding threshold v_rs [m/s]
+};
+
+// k = 1/(1 + c^zeta) for a particle with c >= 1 contacts.
+inline double retarding_coefficient(int contacts, double zeta)
+{
+  return 1.0 / (1.0 + std::pow(static_cast<double>(contacts), zeta));
+}
+
+// lambda = kv*vs + lambda_c. kv = inf means "free rotation" in the tables
+// (it always comes with lambda_c = inf there), so inf*0 is taken as inf.
+inline double retarding_time(const Params &p, double shear_speed)
+{
+  if (std::isinf(p.kv) || std::isinf(p.lambda_c)) return INF;
+  return p.kv * shear_speed + p.lambda_c;
+}
+
+// Factor applied to omega in one step of length dt: k^(dt/lambda).
+// lambda = inf leaves omega unchanged, lambda = 0 stops it.
+inline double omega_factor(double k, double dt, double lambda)
+{
+  if (std::isinf(lambda)) return 1.0;
+  if (lambda <= 0.0) return 0.0;
+  return std::pow(k, dt / lambda);
+}
+
+// Sliding (false) / rolling (true) hysteresis on the mean relative speed.
+inline bool next_rolling_state(bool rolling, double relative_speed, const Params &p)
+{
+  if (rolling) return !(relative_speed < p.vstop);
+  return relative_speed >= p.vstart;
+}
+
+}    // namespace RetardLaw
+
+#endif

@@ -1,0 +1,72 @@
+// Stand-alone checks of retard_law.h against closed-form values.
+// Exit status is the number of failed checks; tests/test_retard_law.py runs it.
+
+#include "retard_law.h"
+
+#include <cmath>
+#include <cstdio>
+
+using namespace RetardLaw;
+
+static int failures = 0;
+
+static void check(bool ok, const char *what)
+{
+  if (!ok) {
+    std::printf("FAIL %s\n", what);
+    failures++;
+  } else {
+    std::printf("ok   %s\n", what);
+  }
+}
+
+static bool close(double a, double b, double rtol) { return std::fabs(a - b) <= rtol * std::fabs(b); }
+
+int main()
+{
+  // k = 1/(1 + c^zeta): zeta = 0 gives 1/2 for any contact count (Tables 1-2)
+  check(retarding_coefficient(1, 0.0) == 0.5, "k(c=1, zeta=0) = 1/2");
+  check(retarding_coefficient(7, 0.0) == 0.5, "k(c=7, zeta=0) = 1/2");
+  check(close(retarding_coefficient(4, 1.5), 1.0 / 9.0, 1e-15), "k(c=4, zeta=1.5) = 1/9");
+  check(close(retarding_coefficient(3, -1.0), 0.75, 1e-15), "k(c=3, zeta=-1) = 3/4");
+
+  // lambda = kv*vs + lambda_c (eq. 3), with kv = inf meaning no retardation
+  Params p;
+  p.kv = 0.005;
+  p.lambda_c = 0.002;
+  check(close(retarding_time(p, 2.0), 0.012, 1e-15), "lambda = kv*vs + lambda_c");
+  p.kv = INF;
+  p.lambda_c = 0.0;
+  check(std::isinf(retarding_time(p, 0.0)), "kv = inf with vs = 0 gives lambda = inf");
+  p.kv = 0.0;
+  p.lambda_c = INF;
+  check(std::isinf(retarding_time(p, 3.0)), "lambda_c = inf gives lambda = inf");
+
+  // omega factor k^(dt/lambda) (eq. 2) and its limits
+  check(close(omega_factor(0.5, 1e-5, 1e-3), std::pow(0.5, 0.01), 1e-15), "factor = k^(dt/lambda)");
+  check(omega_factor(0.5, 1e-5, INF) == 1.0, "lambda = inf leaves omega");
+  check(omega_factor(0.5, 1e-5, 0.0) == 0.0, "lambda = 0 stops omega");
+  double w = 1.0;
+  for (int n = 0; n < 1000; n++) w *= omega_factor(0.5, 1e-5, 2e-3);
+  check(close(w, std::pow(0.5, 1000 * 1e-5 / 2e-3), 1e-12), "1000 steps give (1/2)^(t/lambda)");
+
+  // hysteresis: start rolling at v >= vstart, stop at v < vstop
+  Params h;
+  h.vstart = 3.0;
+  h.vstop = 0.1;
+  check(!next_rolling_state(false, 2.999, h), "sliding below vstart stays sliding");
+  check(next_rolling_state(false, 3.0, h), "sliding at vstart starts rolling");
+  check(next_rolling_state(true, 0.1, h), "rolling at vstop keeps rolling");
+  check(!next_rolling_state(true, 0.0999, h), "rolling below vstop stops");
+  h.vstart = INF;
+  h.vstop = INF;
+  check(!next_rolling_state(false, 1e300, h), "vstart = inf never rolls");
+  check(!next_rolling_state(true, 1e300, h), "vstop = inf always stops");
+  h.vstart = 0.0;
+  h.vstop = 0.0;
+  check(next_rolling_state(false, 0.0, h), "vstart = 0 rolls at once");
+  check(next_rolling_state(true, 0.0, h), "vstop = 0 never stops");
+
+  std::printf("%d failed\n", failures);
+  return failures;
+}

@@ -1,0 +1,1 @@
+"""Post-processing of LAMMPS dump and force files (reader and analyses)."""

@@ -1,0 +1,72 @@
+"""Write a deck's ``run.json`` from the variable listing LAMMPS leaves behind.
+
+Called by ``decks/include/run_json.in`` through LAMMPS ``shell`` (rank 0 only):
+
+    python -m workflows.runinfo OUTDIR SCENE NPROCS WALL_S
+
+It reads ``OUTDIR/.variables.txt`` (``info variables`` output), writes
+``OUTDIR/run.json`` under a temporary name and renames it, then removes the
+listing.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+import sys
+import time
+from pathlib import Path
+
+# "Variable[  3]: name,   style = index,   def = value"
+_LINE = re.compile(r"^Variable\[\s*\d+\]:\s*(\S+?),\s*style\s*=\s*(\S+?),\s*def\s*=\s?(.*)$")
+# bookkeeping variables of the include files, not the user's parameters
+_INTERNAL = re.compile(r"^(run_t[01]|ga_python|guard_.*)$")
+
+
+def parse_variables(text: str) -> dict[str, str]:
+    """Map variable name to its definition, from ``info variables`` output."""
+    found = {}
+    for line in text.splitlines():
+        m = _LINE.match(line.strip())
+        if m and not _INTERNAL.match(m.group(1)):
+            found[m.group(1)] = m.group(3).strip()
+    return found
+
+
+def write_json_atomic(path: Path, data: dict) -> None:
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text(json.dumps(data, indent=2, sort_keys=True) + "\n")
+    os.replace(tmp, path)
+
+
+def main(argv: list[str]) -> int:
+    if len(argv) != 4:
+        print("usage: python -m workflows.runinfo OUTDIR SCENE NPROCS WALL_S", file=sys.stderr)
+        return 2
+    out, scene, nprocs, wall = Path(argv[0]), argv[1], int(argv[2]), float(argv[3])
+    listing = out / ".variables.txt"
+    try:
+        variables = parse_variables(listing.read_text(errors="replace"))
+    except OSError as exc:
+        print(f"runinfo: {listing}: {exc.strerror}", file=sys.stderr)
+        return 2
+    record = {
+        "deck": scene,
+        "preset": variables.get("preset"),
+        "out": str(out),
+        "variables": variables,
+        "lammps_version": os.environ.get("GA_LAMMPS_VERSION", "unknown"),
+        "plugin_version": os.environ.get("GA_PLUGIN_VERSION", "unknown"),
+        "git_revision": os.environ.get("GA_GIT_REV", "unknown"),
+        "nprocs": nprocs,
+        "wall_s": wall,
+        "finished": time.strftime("%Y-%m-%dT%H:%M:%S%z"),
+    }
+    write_json_atomic(out / "run.json", record)
+    listing.unlink()
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main(sys.argv[1:]))
