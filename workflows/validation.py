@@ -7,7 +7,9 @@ with a formula evaluated here, independently of the deck:
 * restitution of ``gran/hooke/history``: exp(-pi gamma_n / (2 w_d));
 * frozen sphere sliding on an incline: g (sin t - mu cos t);
 * free sphere rolling without slip: 5/7 g sin t;
-* onset of rolling with ``rolling sds``: tan t = mu_roll.
+* onset of rolling with ``rolling sds``: tan t = mu_roll;
+* a poured heap keeps a steeper angle of repose with the rotation control of
+  study 001 (``fix rotation/retard``) than with free rotation: at least 8 deg.
 
 ``python -m workflows.validation`` (what ``make demo`` runs) prints the table,
 serial and under ``mpirun -np 2``; it exits 1 if a check fails.
@@ -54,6 +56,19 @@ class Check:
         rel = self.error / abs(self.requested) if self.requested else float("nan")
         return (f"{self.name:<37} {self.nprocs:>2} {self.requested:>12.6g} {self.measured:>12.6g} "
                 f"{rel:>9.2e} {tol:>9} {'pass' if self.passed else 'FAIL':>5}")
+
+
+@dataclass
+class AtLeast(Check):
+    """A measured value that must reach a minimum (``requested``)."""
+
+    @property
+    def passed(self) -> bool:
+        return self.measured >= self.requested
+
+    def row(self) -> str:
+        return (f"{self.name:<37} {self.nprocs:>2} {'>= ' + format(self.requested, 'g'):>12} "
+                f"{self.measured:>12.6g} {'':>9} {'minimum':>9} {'pass' if self.passed else 'FAIL':>5}")
 
 
 def hooke_history_restitution(gamman: float, kn: float = KN, mass: float = MASS) -> float:
@@ -115,12 +130,36 @@ def rolling_onset(mu_roll: float, out: Path, nprocs: int = 1, iterations: int = 
                  0.5 * (lo + hi), abs_tol=1.0)
 
 
+def heap_angles(out: Path, nprocs: int = 1) -> dict[str, float]:
+    """Angle of repose [deg] of the poured heap with free and with retarded rotation."""
+    from postprocess.dump import read_last
+    from postprocess.repose import heap_angle
+
+    angles = {}
+    for rotation in ("free", "retarded"):
+        run = run_deck(_deck("heap"), out / rotation, {"rotation": rotation}, nprocs)
+        final = read_last(run.out / "final.dump")
+        angles[rotation] = heap_angle(final["x"], final["y"], final["radius"])["mean"]
+    return angles
+
+
+def heap_contrast(out: Path, nprocs: int = 1) -> list[Check]:
+    angles = heap_angles(out, nprocs)
+    return [Check(f"heap angle, free rotation [deg]", nprocs, angles["free"], angles["free"],
+                  rel_tol=None, abs_tol=float("inf")),
+            Check(f"heap angle, rotation/retard [deg]", nprocs, angles["retarded"],
+                  angles["retarded"], rel_tol=None, abs_tol=float("inf")),
+            AtLeast("heap angle difference [deg]", nprocs, 8.0,
+                    angles["retarded"] - angles["free"])]
+
+
 def all_checks(out: Path, nprocs: int) -> list[Check]:
     checks = [restitution(e, out / f"e{e}", nprocs) for e in (0.2, 0.5, 0.9)]
     checks += [hooke_history(g, out / f"g{g}", nprocs) for g in (1000.0, 5000.0, 12000.0)]
     checks.append(slide(30.0, 0.3, out / "slide", nprocs))
     checks.append(roll(30.0, 0.3, out / "roll", nprocs))
     checks.append(rolling_onset(0.2, out / "onset", nprocs))
+    checks += heap_contrast(out / "heap", nprocs)
     return checks
 
 
