@@ -11,4 +11,4 @@ def test_retard_law_unit_checks_pass():
                           capture_output=True, text=True, timeout=300)
     assert proc.returncode == 0, proc.stdout + proc.stderr
     assert proc.stdout.strip().endswith("0 failed")
-    assert proc.stdout.count("ok   ") == 19
+    assert proc.stdout.count("ok   ") == 28

@@ -23,7 +23,7 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 
 namespace {
-constexpr int FORWARD_SIZE = 6;    // v, omega of ghosts
+constexpr int FORWARD_SIZE = 7;    // v, omega and speed flag of ghosts
 constexpr int REVERSE_SIZE = 3;    // count, sum |v_rel|, sum |v_shear|
 // sphere moment of inertia factor; 2-D discs are treated as spheres too,
 // as LAMMPS atom_style sphere does unless told "disc"
@@ -32,8 +32,9 @@ const char *const KEYS[5] = {"zeta", "kv", "lambda", "vstart", "vstop"};
 }    // namespace
 
 FixRotationRetard::FixRotationRetard(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), list(nullptr), peratom(nullptr), nmax_sums(0), sum_count(nullptr),
-    sum_vrel(nullptr), sum_vshear(nullptr), local_rolling(0.0), local_contacts(0.0),
+    Fix(lmp, narg, arg), bb_reads_speeds(true), bw_reads_speeds(true), speeds_used(true),
+    list(nullptr), peratom(nullptr), nmax_sums(0), sums(nullptr), speed_flag(nullptr),
+    local_rolling(0.0), local_contacts(0.0),
     local_group(0.0), local_removed(0.0), vector_reduced(false), global_vector{0.0, 0.0, 0.0}
 {
   if (!atom->radius_flag || !atom->omega_flag || !atom->rmass_flag)
@@ -96,9 +97,8 @@ FixRotationRetard::~FixRotationRetard()
   atom->delete_callback(id, Atom::GROW);
   atom->delete_callback(id, Atom::RESTART);
   memory->destroy(peratom);
-  memory->destroy(sum_count);
-  memory->destroy(sum_vrel);
-  memory->destroy(sum_vshear);
+  memory->destroy(sums);
+  memory->destroy(speed_flag);
 }
 
 // One set: "bb|bw zeta Z kv KV lambda LC vstart VSR vstop VRS", keys in any order.
@@ -181,7 +181,25 @@ void FixRotationRetard::init()
     walls.push_back(wall);
   }
   // a half, size-aware list; identical to the granular pair's, so LAMMPS copies it
-  neighbor->add_request(this, NeighConst::REQ_SIZE);
+  neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_HISTORY);
+  build_tables();
+}
+
+void FixRotationRetard::reset_dt()
+{
+  build_tables();
+}
+
+// Contact counts above this use the plain formulas (slower, same result).
+static constexpr int TABLE_CONTACTS = 64;
+
+void FixRotationRetard::build_tables()
+{
+  table_bb = RetardLaw::StepTable(ball_ball, update->dt, TABLE_CONTACTS);
+  table_bw = RetardLaw::StepTable(ball_wall, update->dt, TABLE_CONTACTS);
+  bb_reads_speeds = table_bb.uses_relative_speed() || table_bb.uses_shear_speed();
+  bw_reads_speeds = table_bw.uses_relative_speed() || table_bw.uses_shear_speed();
+  speeds_used = bb_reads_speeds || bw_reads_speeds;
 }
 
 void FixRotationRetard::init_list(int, NeighList *ptr)
@@ -200,67 +218,93 @@ void FixRotationRetard::end_of_step()
   evaluate(true);
 }
 
-// Sum over overlapping neighbour pairs of the contact count, the centre
-// relative speed |v_i - v_j| and the shear speed at the contact point.
+// Sum over overlapping neighbour pairs of the contact count and, where the
+// parameter set of either atom reads them, the centre relative speed
+// |v_i - v_j| and the shear speed at the contact point. Skipping the speeds
+// where no set reads them (e.g. the ball-ball rows of Table 2) is what keeps
+// this loop cheap next to the pair style's own.
 void FixRotationRetard::accumulate_pair_contacts()
 {
   double **x = atom->x, **v = atom->v, **omega = atom->omega;
   double *radius = atom->radius;
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
+  const bool any_speeds = speeds_used;
 
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     const int *jlist = list->firstneigh[i];
     const int jnum = list->numneigh[i];
+    const double xi = x[i][0], yi = x[i][1], zi = x[i][2], ri = radius[i];
+    const bool i_reads = any_speeds && speed_flag[i] != 0.0;
+    double count_i = 0.0, vrel_i = 0.0, vshear_i = 0.0;    // kept in registers
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+      const double dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2];
       const double rsq = dx * dx + dy * dy + dz * dz;
-      const double radsum = radius[i] + radius[j];
+      const double radsum = ri + radius[j];
       if (rsq >= radsum * radsum) continue;
 
+      const bool to_j = newton_pair || j < nlocal;
+      count_i += 1.0;
+      if (to_j) sums[j][COUNT] += 1.0;
+      if (!i_reads && !(any_speeds && speed_flag[j] != 0.0)) continue;
+
+      const double vrx = v[i][0] - v[j][0], vry = v[i][1] - v[j][1], vrz = v[i][2] - v[j][2];
       const double r = sqrt(rsq);
       const double rinv = r > 0.0 ? 1.0 / r : 0.0;
       const double nx = dx * rinv, ny = dy * rinv, nz = dz * rinv;    // from j to i
-      const double vrx = v[i][0] - v[j][0], vry = v[i][1] - v[j][1], vrz = v[i][2] - v[j][2];
       const double vn = vrx * nx + vry * ny + vrz * nz;
       // contact-point slip: v_t - (r_i w_i + r_j w_j) x n
-      const double wx = radius[i] * omega[i][0] + radius[j] * omega[j][0];
-      const double wy = radius[i] * omega[i][1] + radius[j] * omega[j][1];
-      const double wz = radius[i] * omega[i][2] + radius[j] * omega[j][2];
+      const double wx = ri * omega[i][0] + radius[j] * omega[j][0];
+      const double wy = ri * omega[i][1] + radius[j] * omega[j][1];
+      const double wz = ri * omega[i][2] + radius[j] * omega[j][2];
       const double sx = vrx - vn * nx - (wy * nz - wz * ny);
       const double sy = vry - vn * ny - (wz * nx - wx * nz);
       const double sz = vrz - vn * nz - (wx * ny - wy * nx);
       const double vrel = sqrt(vrx * vrx + vry * vry + vrz * vrz);
       const double vshear = sqrt(sx * sx + sy * sy + sz * sz);
-
-      sum_count[i] += 1.0;
-      sum_vrel[i] += vrel;
-      sum_vshear[i] += vshear;
-      if (newton_pair || j < nlocal) {
-        sum_count[j] += 1.0;
-        sum_vrel[j] += vrel;
-        sum_vshear[j] += vshear;
+      vrel_i += vrel;
+      vshear_i += vshear;
+      if (to_j) {
+        sums[j][VREL] += vrel;
+        sums[j][VSHEAR] += vshear;
       }
     }
+    sums[i][COUNT] += count_i;
+    sums[i][VREL] += vrel_i;
+    sums[i][VSHEAR] += vshear_i;
   }
 }
 
-// Walls are taken as stationary: every wall in the study-001 scenes is.
-void FixRotationRetard::accumulate_wall_contacts()
+// Owned atoms, one pass: wall contacts (column 1 of each wall fix's per-atom
+// array), the speed flag, and the wall terms of the sums. Walls are taken as
+// stationary, as every wall of the study-001 scenes is; the contact normal
+// comes from the contact point on the wall (columns 5-7).
+void FixRotationRetard::start_sums_with_walls()
 {
   double **x = atom->x, **v = atom->v, **omega = atom->omega;
   double *radius = atom->radius;
   const int nlocal = atom->nlocal;
+  const int nwalls = static_cast<int>(walls.size());
 
-  for (Fix *wall : walls) {
-    double **contact = wall->array_atom;
-    if (!contact) continue;
-    for (int i = 0; i < nlocal; i++) {
-      if (contact[i][0] <= 0.0) continue;
-      peratom[i][WALL_CONTACTS] += 1.0;
-      // columns 4-6 hold the contact point on the wall surface
+  for (int i = 0; i < nlocal; i++) {
+    double *s = sums[i];
+    int nwall = 0;
+    for (int w = 0; w < nwalls; w++) {
+      double **contact = walls[w]->array_atom;
+      if (contact && contact[i][0] > 0.0) nwall++;
+    }
+    peratom[i][WALL_CONTACTS] = nwall;
+    s[COUNT] = nwall;
+    s[VREL] = s[VSHEAR] = 0.0;
+    const bool reads = nwall > 0 ? bw_reads_speeds : bb_reads_speeds;
+    speed_flag[i] = reads ? 1.0 : 0.0;
+    if (!reads || nwall == 0) continue;
+
+    for (int w = 0; w < nwalls; w++) {
+      double **contact = walls[w]->array_atom;
+      if (!contact || contact[i][0] <= 0.0) continue;
       double nx = x[i][0] - contact[i][4], ny = x[i][1] - contact[i][5],
              nz = x[i][2] - contact[i][6];
       const double d = sqrt(nx * nx + ny * ny + nz * nz);
@@ -274,11 +318,14 @@ void FixRotationRetard::accumulate_wall_contacts()
       const double sx = v[i][0] - vn * nx - (wy * nz - wz * ny);
       const double sy = v[i][1] - vn * ny - (wz * nx - wx * nz);
       const double sz = v[i][2] - vn * nz - (wx * ny - wy * nx);
-      sum_count[i] += 1.0;
-      sum_vrel[i] += sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
-      sum_vshear[i] += sqrt(sx * sx + sy * sy + sz * sz);
+      s[VREL] += sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
+      s[VSHEAR] += sqrt(sx * sx + sy * sy + sz * sz);
     }
   }
+  // ghosts collect pair terms for their owners (reverse comm, newton on)
+  const int nall = nlocal + atom->nghost;
+  if (force->newton_pair && nall > nlocal)
+    memset(&sums[nlocal][0], 0, sizeof(double) * NSUMS * (nall - nlocal));
 }
 
 void FixRotationRetard::evaluate(bool apply)
@@ -287,35 +334,28 @@ void FixRotationRetard::evaluate(bool apply)
   const int nall = nlocal + atom->nghost;
   if (nall > nmax_sums) {
     nmax_sums = atom->nmax > nall ? atom->nmax : nall;
-    memory->destroy(sum_count);
-    memory->destroy(sum_vrel);
-    memory->destroy(sum_vshear);
-    memory->create(sum_count, nmax_sums, "rotation/retard:sum_count");
-    memory->create(sum_vrel, nmax_sums, "rotation/retard:sum_vrel");
-    memory->create(sum_vshear, nmax_sums, "rotation/retard:sum_vshear");
+    memory->destroy(sums);
+    memory->destroy(speed_flag);
+    memory->create(sums, nmax_sums, NSUMS, "rotation/retard:sums");
+    memory->create(speed_flag, nmax_sums, "rotation/retard:speed_flag");
   }
-  const int nsum = force->newton_pair ? nall : nlocal;
-  for (int i = 0; i < nsum; i++) sum_count[i] = sum_vrel[i] = sum_vshear[i] = 0.0;
-  for (int i = 0; i < nlocal; i++) peratom[i][WALL_CONTACTS] = 0.0;
-
-  // ghosts carry the velocities of the start of the step; refresh them so a
-  // pair split across ranks sees the same v and omega as a pair on one rank
-  comm->forward_comm(this);
+  start_sums_with_walls();
+  // ghosts carry start-of-step velocities and no speed flags; refresh them so
+  // a pair split across ranks sees the same v and omega as a pair inside one
+  if (speeds_used) comm->forward_comm(this);
   accumulate_pair_contacts();
   if (force->newton_pair) comm->reverse_comm(this);
-  accumulate_wall_contacts();
 
   double **omega = atom->omega;
   double *radius = atom->radius, *rmass = atom->rmass;
   const int *mask = atom->mask;
-  const double dt = update->dt;
   local_rolling = local_contacts = local_group = 0.0;
   if (apply) local_removed = 0.0;
 
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     local_group += 1.0;
-    const int c = static_cast<int>(sum_count[i]);
+    const int c = static_cast<int>(sums[i][COUNT]);
     peratom[i][CONTACTS] = c;
     local_contacts += c;
     if (c == 0) {    // free flight: spin and state are left alone
@@ -324,9 +364,9 @@ void FixRotationRetard::evaluate(bool apply)
       local_rolling += peratom[i][STATE];
       continue;
     }
-    const RetardLaw::Params &p = peratom[i][WALL_CONTACTS] > 0.0 ? ball_wall : ball_ball;
-    const double k = RetardLaw::retarding_coefficient(c, p.zeta);
-    const double lambda = RetardLaw::retarding_time(p, sum_vshear[i] / c);
+    const RetardLaw::StepTable &set = peratom[i][WALL_CONTACTS] > 0.0 ? table_bw : table_bb;
+    const double k = set.k(c);
+    const double lambda = set.lambda(sums[i][VSHEAR] / c);
     peratom[i][COEFF_K] = k;
     peratom[i][LAMBDA] = lambda;
     if (!apply) {
@@ -334,16 +374,19 @@ void FixRotationRetard::evaluate(bool apply)
       continue;
     }
 
-    const bool rolling = RetardLaw::next_rolling_state(peratom[i][STATE] > 0.5, sum_vrel[i] / c, p);
+    const bool rolling = RetardLaw::next_rolling_state(peratom[i][STATE] > 0.5, sums[i][VREL] / c,
+                                                       set.parameters());
     peratom[i][STATE] = rolling ? 1.0 : 0.0;
-    const double factor = rolling ? RetardLaw::omega_factor(k, dt, lambda) : 0.0;
-    const double w2 = omega[i][0] * omega[i][0] + omega[i][1] * omega[i][1] +
-        omega[i][2] * omega[i][2];
-    const double inertia = INERTIA_SPHERE * rmass[i] * radius[i] * radius[i];
-    local_removed += 0.5 * inertia * w2 * (1.0 - factor * factor);
-    omega[i][0] *= factor;
-    omega[i][1] *= factor;
-    omega[i][2] *= factor;
+    const double factor = rolling ? set.factor(c, lambda) : 0.0;
+    if (factor != 1.0) {
+      const double w2 = omega[i][0] * omega[i][0] + omega[i][1] * omega[i][1] +
+          omega[i][2] * omega[i][2];
+      const double inertia = INERTIA_SPHERE * rmass[i] * radius[i] * radius[i];
+      local_removed += 0.5 * inertia * w2 * (1.0 - factor * factor);
+      omega[i][0] *= factor;
+      omega[i][1] *= factor;
+      omega[i][2] *= factor;
+    }
     local_rolling += peratom[i][STATE];
   }
   vector_reduced = false;
@@ -434,6 +477,7 @@ int FixRotationRetard::pack_forward_comm(int n, int *list_, double *buf, int, in
     buf[m++] = omega[j][0];
     buf[m++] = omega[j][1];
     buf[m++] = omega[j][2];
+    buf[m++] = speed_flag[j];
   }
   return m;
 }
@@ -449,6 +493,7 @@ void FixRotationRetard::unpack_forward_comm(int n, int first, double *buf)
     omega[i][0] = buf[m++];
     omega[i][1] = buf[m++];
     omega[i][2] = buf[m++];
+    speed_flag[i] = buf[m++];
   }
 }
 
@@ -456,9 +501,9 @@ int FixRotationRetard::pack_reverse_comm(int n, int first, double *buf)
 {
   int m = 0;
   for (int i = first; i < first + n; i++) {
-    buf[m++] = sum_count[i];
-    buf[m++] = sum_vrel[i];
-    buf[m++] = sum_vshear[i];
+    buf[m++] = sums[i][COUNT];
+    buf[m++] = sums[i][VREL];
+    buf[m++] = sums[i][VSHEAR];
   }
   return m;
 }
@@ -468,14 +513,14 @@ void FixRotationRetard::unpack_reverse_comm(int n, int *list_, double *buf)
   int m = 0;
   for (int k = 0; k < n; k++) {
     const int j = list_[k];
-    sum_count[j] += buf[m++];
-    sum_vrel[j] += buf[m++];
-    sum_vshear[j] += buf[m++];
+    sums[j][COUNT] += buf[m++];
+    sums[j][VREL] += buf[m++];
+    sums[j][VSHEAR] += buf[m++];
   }
 }
 
 double FixRotationRetard::memory_usage()
 {
   return static_cast<double>(atom->nmax) * NCOLS * sizeof(double) +
-      3.0 * nmax_sums * sizeof(double);
+      static_cast<double>(NSUMS + 1) * nmax_sums * sizeof(double);
 }

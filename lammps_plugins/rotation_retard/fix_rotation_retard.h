@@ -25,6 +25,7 @@ class FixRotationRetard : public Fix {
   void setup(int) override;
   void end_of_step() override;
   double compute_vector(int) override;
+  void reset_dt() override;
 
   void grow_arrays(int) override;
   void copy_arrays(int, int, int) override;
@@ -47,14 +48,19 @@ class FixRotationRetard : public Fix {
 
  private:
   RetardLaw::Params ball_ball, ball_wall;
+  RetardLaw::StepTable table_bb, table_bw;    // rebuilt whenever dt changes
+  bool bb_reads_speeds, bw_reads_speeds;      // does the set read v_rel or v_s?
+  bool speeds_used;                           // either set does
   std::vector<std::string> wall_ids;
   std::vector<Fix *> walls;
   class NeighList *list;
 
   double **peratom;    // NCOLS columns; STATE is the persistent part
-  // per-contact sums, sized for owned + ghost atoms (reverse comm)
+  // per-atom sums over contacts [COUNT, VREL, VSHEAR], owned + ghost (reverse comm)
+  enum { COUNT, VREL, VSHEAR, NSUMS };
   int nmax_sums;
-  double *sum_count, *sum_vrel, *sum_vshear;
+  double **sums;
+  double *speed_flag;    // 1 where the atom's set reads speeds; forward-communicated
 
   // local parts of the global vector, reduced on demand
   double local_rolling, local_contacts, local_group, local_removed;
@@ -63,8 +69,9 @@ class FixRotationRetard : public Fix {
 
   void parse_set(const char *name, int &iarg, int narg, char **arg, RetardLaw::Params &p);
   double parse_value(const char *set, const char *key, const char *text, bool allow_negative);
+  void start_sums_with_walls();
   void accumulate_pair_contacts();
-  void accumulate_wall_contacts();
+  void build_tables();
   void evaluate(bool apply);
 };
 

@@ -16,6 +16,7 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace RetardLaw {
 
@@ -59,6 +60,60 @@ inline bool next_rolling_state(bool rolling, double relative_speed, const Params
   if (rolling) return !(relative_speed < p.vstop);
   return relative_speed >= p.vstart;
 }
+
+// The per-step work of one parameter set, with the pow() calls taken out of
+// the per-particle loop: k and ln k are tabulated for c = 1..cmax, and so is
+// the omega factor when lambda does not depend on the shear speed (kv = 0 or
+// an infinite lambda). Results equal the plain functions above.
+class StepTable {
+ public:
+  StepTable() = default;
+  StepTable(const Params &p, double dt, int cmax) : params(p), timestep(dt)
+  {
+    constant_lambda = (p.kv == 0.0) || std::isinf(retarding_time(p, 0.0));
+    const double lambda = retarding_time(p, 0.0);
+    for (int c = 0; c <= cmax; c++) {
+      const double k = c > 0 ? retarding_coefficient(c, p.zeta) : 1.0;
+      ks.push_back(k);
+      log_ks.push_back(std::log(k));
+      factors.push_back(omega_factor(k, dt, lambda));
+    }
+  }
+
+  double k(int c) const
+  {
+    return c < static_cast<int>(ks.size()) ? ks[c] : retarding_coefficient(c, params.zeta);
+  }
+
+  double lambda(double shear_speed) const { return retarding_time(params, shear_speed); }
+
+  // omega factor for c contacts and retarding time lambda = this->lambda(v_s)
+  double factor(int c, double lambda) const
+  {
+    if (constant_lambda && c < static_cast<int>(factors.size())) return factors[c];
+    if (std::isinf(lambda)) return 1.0;
+    if (lambda <= 0.0) return 0.0;
+    const double log_k = c < static_cast<int>(log_ks.size()) ? log_ks[c] : std::log(k(c));
+    return std::exp(log_k * timestep / lambda);
+  }
+
+  // whether the shear speed v_s or the relative speed v_rel can change the result
+  bool uses_shear_speed() const { return !constant_lambda; }
+  bool uses_relative_speed() const
+  {
+    const bool always_rolling = params.vstart == 0.0 && params.vstop == 0.0;
+    const bool always_sliding = std::isinf(params.vstart) && std::isinf(params.vstop);
+    return !(always_rolling || always_sliding);
+  }
+
+  const Params &parameters() const { return params; }
+
+ private:
+  Params params;
+  double timestep = 0.0;
+  bool constant_lambda = true;
+  std::vector<double> ks, log_ks, factors;
+};
 
 }    // namespace RetardLaw
 

@@ -67,6 +67,33 @@ int main()
   check(next_rolling_state(false, 0.0, h), "vstart = 0 rolls at once");
   check(next_rolling_state(true, 0.0, h), "vstop = 0 never stops");
 
+  // the tabulated step equals the plain law, inside and beyond its table
+  Params t;
+  t.zeta = 1.5;
+  t.kv = 0.0;
+  t.lambda_c = 0.004;
+  StepTable fixed(t, 1e-5, 8);
+  check(fixed.factor(3, fixed.lambda(7.0)) == omega_factor(retarding_coefficient(3, 1.5), 1e-5, 0.004),
+        "table factor (constant lambda) = k^(dt/lambda)");
+  check(close(fixed.factor(20, fixed.lambda(7.0)), omega_factor(retarding_coefficient(20, 1.5), 1e-5, 0.004), 1e-14),
+        "factor beyond the table");
+  check(!fixed.uses_shear_speed(), "kv = 0 does not need v_s");
+  t.kv = 0.005;
+  StepTable shear(t, 1e-5, 8);
+  const double lam = shear.lambda(2.0);
+  check(close(lam, 0.014, 1e-15), "table lambda = kv*vs + lambda_c");
+  check(close(shear.factor(4, lam), omega_factor(retarding_coefficient(4, 1.5), 1e-5, lam), 1e-14),
+        "table factor (shear-dependent lambda)");
+  check(shear.uses_shear_speed(), "kv > 0 needs v_s");
+  t.lambda_c = 0.0;
+  t.kv = 0.0;
+  check(StepTable(t, 1e-5, 8).factor(2, 0.0) == 0.0, "table: lambda = 0 stops omega");
+  t.vstart = 0.0;
+  t.vstop = 0.0;
+  check(!StepTable(t, 1e-5, 8).uses_relative_speed(), "vstart = vstop = 0 does not need v_rel");
+  t.vstart = 3.0;
+  check(StepTable(t, 1e-5, 8).uses_relative_speed(), "vstart = 3 needs v_rel");
+
   std::printf("%d failed\n", failures);
   return failures;
 }

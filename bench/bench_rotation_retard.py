@@ -1,0 +1,74 @@
+"""Cost of fix rotation/retard on a 32,000-atom chute flow (bench/in.chute_retard).
+
+Runs the same restart with and without the fix, alternating, several times
+in one session and prints the loop times and their ratio (min over repeats,
+the least disturbed measurement on a shared machine). Two argument sets are
+timed: CS5's rows (only the ball-wall set reads speeds) and a worst case in
+which both sets read the relative and shear speeds.
+
+    python bench/bench_rotation_retard.py [--steps N] [--repeats R] [--np P]
+"""
+
+from __future__ import annotations
+
+import argparse
+import re
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+from workflows.deck_runner import lmp_command  # noqa: E402
+
+DECK = ROOT / "bench" / "in.chute_retard"
+CASES = {
+    "CS5 rows": "bb zeta 0 kv 0 lambda 0.002 vstart 0 vstop 0 "
+                "bw zeta 0 kv 0.005 lambda 0 vstart 3.0 vstop 0.1",
+    "all speeds": "bb zeta 0 kv 0.005 lambda 0.002 vstart 0.1 vstop 0.02 "
+                  "bw zeta 0 kv 0.005 lambda 0 vstart 3.0 vstop 0.1",
+}
+
+
+def loop_time(variables: dict, nprocs: int) -> float:
+    proc = subprocess.run(lmp_command(DECK, variables, nprocs), cwd=ROOT, capture_output=True,
+                          text=True, timeout=1800)
+    if proc.returncode != 0:
+        raise RuntimeError(proc.stdout[-3000:] + proc.stderr[-2000:])
+    match = re.search(r"Loop time of ([0-9.eE+-]+) on", proc.stdout.split("Setting up Verlet run")[-1])
+    return float(match.group(1))
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--steps", type=int, default=1000)
+    parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--np", type=int, default=1)
+    args = parser.parse_args(argv)
+    with tempfile.TemporaryDirectory() as tmp:
+        out = Path(tmp)
+        print(f"preparing the 32,000-atom chute state in {out} ...", flush=True)
+        loop_time({"phase": "prepare", "out": out}, args.np)
+        base = {"phase": "time", "out": out, "steps": args.steps}
+        times = {"without": []} | {name: [] for name in CASES}
+        for _ in range(args.repeats):
+            times["without"].append(loop_time({**base, "retard": 0}, args.np))
+            for name, retard_args in CASES.items():
+                times[name].append(loop_time({**base, "retard": 1, "retard_args": retard_args},
+                                             args.np))
+    ref = min(times["without"])
+    atom_steps = 32000 * args.steps / ref / 1e6
+    print(f"\n{args.steps} steps, {args.np} rank(s), min of {args.repeats} runs; "
+          f"baseline {ref:.3f} s ({atom_steps:.1f} M atom-steps/s)")
+    print(f"{'case':<14} {'loop time [s]':>14} {'ratio':>7} {'added':>7}")
+    print(f"{'without fix':<14} {ref:>14.3f} {1.0:>7.3f} {'':>7}")
+    for name in CASES:
+        t = min(times[name])
+        print(f"{name:<14} {t:>14.3f} {t / ref:>7.3f} {100 * (t / ref - 1):>6.1f}%")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
