@@ -7,7 +7,7 @@ VPY     := $(VENV)/bin/python
 STAMP   := $(VENV)/.installed
 NP      ?= 2
 
-.PHONY: setup plugins test demo bench sweep clean
+.PHONY: setup plugins test demo bench clean
 
 setup: $(STAMP) plugins
 

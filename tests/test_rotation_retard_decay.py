@@ -22,8 +22,9 @@ def spin_wall(out, bw, **variables):
     return read_last(out / "final.dump")
 
 
-def test_wall_contact_halves_omega_every_lambda(out):
-    atom = spin_wall(out, "zeta 0 kv 0 lambda 0.002 vstart 0 vstop 0")
+@pytest.mark.parametrize("wall", ["plane", "region"])
+def test_wall_contact_halves_omega_every_lambda(wall, out):
+    atom = spin_wall(out, "zeta 0 kv 0 lambda 0.002 vstart 0 vstop 0", wall=wall)
     assert atom["f_retard[1]"][0] == 1 and atom["f_retard[2]"][0] == 1
     assert atom["f_retard[3]"][0] == 0.5
     expected = OMEGA0 * 0.5 ** (STEPS * DT / 0.002)

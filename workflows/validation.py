@@ -20,7 +20,6 @@ from __future__ import annotations
 import argparse
 import math
 import sys
-import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -40,6 +39,9 @@ class Check:
     measured: float
     rel_tol: float | None = 0.01
     abs_tol: float | None = None
+    # short deterministic runs must agree across rank counts to round-off;
+    # long chaotic ones (the poured heap) only statistically
+    mpi_exact: bool = True
 
     @property
     def error(self) -> float:
@@ -143,24 +145,22 @@ def heap_angles(out: Path, nprocs: int = 1) -> dict[str, float]:
     return angles
 
 
-def heap_contrast(out: Path, nprocs: int = 1) -> list[Check]:
+def heap_contrast(out: Path, nprocs: int = 1) -> Check:
     angles = heap_angles(out, nprocs)
-    return [Check(f"heap angle, free rotation [deg]", nprocs, angles["free"], angles["free"],
-                  rel_tol=None, abs_tol=float("inf")),
-            Check(f"heap angle, rotation/retard [deg]", nprocs, angles["retarded"],
-                  angles["retarded"], rel_tol=None, abs_tol=float("inf")),
-            AtLeast("heap angle difference [deg]", nprocs, 8.0,
-                    angles["retarded"] - angles["free"])]
+    name = f"heap angle retard-free {angles['retarded']:.1f}-{angles['free']:.1f}"
+    return AtLeast(name, nprocs, 8.0, angles["retarded"] - angles["free"], mpi_exact=False)
 
 
-def all_checks(out: Path, nprocs: int) -> list[Check]:
-    checks = [restitution(e, out / f"e{e}", nprocs) for e in (0.2, 0.5, 0.9)]
-    checks += [hooke_history(g, out / f"g{g}", nprocs) for g in (1000.0, 5000.0, 12000.0)]
-    checks.append(slide(30.0, 0.3, out / "slide", nprocs))
-    checks.append(roll(30.0, 0.3, out / "roll", nprocs))
-    checks.append(rolling_onset(0.2, out / "onset", nprocs))
-    checks += heap_contrast(out / "heap", nprocs)
-    return checks
+def all_checks(out: Path, nprocs: int):
+    """The checks of the table, each yielded as soon as it is measured."""
+    for e in (0.2, 0.5, 0.9):
+        yield restitution(e, out / f"e{e}", nprocs)
+    for g in (1000.0, 5000.0, 12000.0):
+        yield hooke_history(g, out / f"g{g}", nprocs)
+    yield slide(30.0, 0.3, out / "slide", nprocs)
+    yield roll(30.0, 0.3, out / "roll", nprocs)
+    yield rolling_onset(0.2, out / "onset", nprocs)
+    yield heap_contrast(out / "heap", nprocs)
 
 
 HEADER = (f"{'check':<37} {'np':>2} {'requested':>12} {'measured':>12} "
@@ -170,26 +170,30 @@ HEADER = (f"{'check':<37} {'np':>2} {'requested':>12} {'measured':>12} "
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--np", type=int, nargs="+", default=[1, 2], help="rank counts to run")
-    parser.add_argument("--out", type=Path, default=None, help="output folder (default: temporary)")
+    parser.add_argument("--out", type=Path, default=None,
+                        help="output folder (default: out/validation/demo)")
     args = parser.parse_args(argv)
-    with tempfile.TemporaryDirectory() as tmp:
-        base = args.out or Path(tmp)
-        print(HEADER)
-        results = {}
-        for nprocs in args.np:
-            results[nprocs] = all_checks(base / f"np{nprocs}", nprocs)
-            for check in results[nprocs]:
-                print(check.row(), flush=True)
+    base = args.out or Path("out/validation/demo")
+    print(HEADER)
+    results = {}
+    for nprocs in args.np:
+        results[nprocs] = []
+        for check in all_checks(base / f"np{nprocs}", nprocs):
+            results[nprocs].append(check)
+            print(check.row(), flush=True)
     ok = all(c.passed for cs in results.values() for c in cs)
     if len(results) > 1:
         first, *rest = results.values()
         for other in rest:
             for a, b in zip(first, other):
+                if not a.mpi_exact:
+                    continue
                 same = math.isclose(a.measured, b.measured, rel_tol=1e-9, abs_tol=1e-12)
                 ok &= same
                 if not same:
                     print(f"MPI mismatch in {a.name}: {a.measured!r} vs {b.measured!r}")
-        print(f"serial and parallel measurements agree to 1e-9: {'yes' if ok else 'NO'}")
+        print("serial and parallel measurements of the deterministic checks agree to 1e-9: "
+              f"{'yes' if ok else 'NO'}")
     return 0 if ok else 1
 
 
