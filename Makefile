@@ -6,6 +6,7 @@ VENV    := .venv
 VPY     := $(VENV)/bin/python
 STAMP   := $(VENV)/.installed
 NP      ?= 2
+FASTPARSE := postprocess/_native/libgafastparse.so
 
 .PHONY: setup plugins test demo bench clean
 
@@ -20,8 +21,12 @@ $(STAMP): pyproject.toml requirements.lock
 	echo 'import workflows.lammps_env as _ga; _ga.make_mpi_visible()' > $$(cat $(VENV)/.purelib)/granular_avalanches_mpi.pth
 	touch $@
 
-plugins: $(STAMP)
+plugins: $(STAMP) $(FASTPARSE)
 	@$(MAKE) --no-print-directory -s -C lammps_plugins VENV=../$(VENV) all
+
+# native number parser of the dump reader (postprocess/_fastparse.py)
+$(FASTPARSE): postprocess/_native/fastparse.cpp
+	g++ -std=c++17 -O3 -fPIC -shared -o $@.tmp $< && mv $@.tmp $@
 
 test: setup
 	$(VENV)/bin/pytest -q

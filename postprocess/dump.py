@@ -1,30 +1,49 @@
-"""Streaming reader for LAMMPS text dump files (``dump custom``/``atom``, plain or .gz).
+"""Streaming reader for LAMMPS dump files: text (plain, .gz, .zst) and binary.
 
-One frame is in memory at a time; atom counts may change between frames;
-values are float64; rows are sorted by ``id`` when the dump has that column.
+* One frame is in memory at a time; atom counts may change between frames.
+* Values are float64, rows are sorted by ``id`` when the dump has that column.
+* Text numbers go through a native ``std::from_chars`` parser
+  (``_native/fastparse.cpp``); binary frames are read straight into numpy.
+* Malformed input raises :class:`DumpFormatError`, naming the file and the
+  line (text) or byte offset (binary).
+
+The binary layout is the one ``dump custom ... binary`` writes and the
+wheel's ``binary2txt`` reads: a ``-len("DUMPCUSTOM")`` marker, the magic
+string, endian and revision words, then per frame timestep, atom count,
+triclinic flag, boundary codes, box, column count, unit style, time,
+column names and chunks of doubles. The older layout without the magic
+string is read too (columns are then named ``c1``..``cN``).
 """
 
 from __future__ import annotations
 
 import gzip
+import mmap
+import struct
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Iterator
 
 import numpy as np
 
+from postprocess._fastparse import ParseError, parse_doubles
+
+CHUNK = 1 << 22    # bytes read per refill of a compressed stream
+BOUNDARY_CODES = {0: "p", 1: "f", 2: "s", 3: "m"}
+
 
 class DumpFormatError(ValueError):
-    """A dump file that does not follow the LAMMPS text layout; names file and line."""
+    """A dump file that does not follow the LAMMPS layout; names file and line or byte."""
 
 
 @dataclass
 class Frame:
     timestep: int
-    box: np.ndarray                     # (3, 2) lo/hi bounds; tilt factors in ``tilt``
+    box: np.ndarray                     # (3, 2) lo/hi bounds (bounding box if triclinic)
     columns: dict[str, np.ndarray]
     boundary: str = ""
-    tilt: np.ndarray | None = None
+    tilt: np.ndarray | None = None      # xy, xz, yz of a triclinic box
+    time: float | None = None           # simulation time, when the dump stores it
     natoms: int = field(init=False)
 
     def __post_init__(self):
@@ -32,61 +51,340 @@ class Frame:
         self.natoms = len(first)
 
     def __getitem__(self, name: str) -> np.ndarray:
-        return self.columns[name]
+        try:
+            return self.columns[name]
+        except KeyError:
+            raise KeyError(f"no column '{name}' in frame at step {self.timestep}; "
+                           f"columns are {', '.join(self.columns)}") from None
+
+    def __contains__(self, name: str) -> bool:
+        return name in self.columns
 
 
-def _open(path: Path):
-    if path.suffix == ".gz":
-        return gzip.open(path, "rt")
-    return open(path, "rt")
+def _sorted_columns(table: np.ndarray, names: list[str]) -> dict[str, np.ndarray]:
+    if "id" in names:
+        ids = table[:, names.index("id")]
+        if ids.size > 1 and np.any(ids[1:] < ids[:-1]):
+            table = table[np.argsort(ids, kind="stable")]
+    return {name: np.ascontiguousarray(table[:, k]) for k, name in enumerate(names)}
+
+
+# ---------------------------------------------------------------------------
+# text dumps
+
+class _ByteSource:
+    """Bytes of a text dump with line and number access, refilled on demand."""
+
+    def __init__(self, path: Path):
+        self.path = path
+        self._file = None
+        self._stream = None
+        self.buf: bytes | bytearray | mmap.mmap = b""
+        self.pos = 0
+        self.lineno = 0
+        self.eof = False
+        if path.suffix == ".gz":
+            self._stream = gzip.open(path, "rb")
+        elif path.suffix == ".zst":
+            import zstandard
+
+            self._file = open(path, "rb")
+            self._stream = zstandard.ZstdDecompressor().stream_reader(self._file)
+        else:
+            self._file = open(path, "rb")
+            size = path.stat().st_size
+            self.buf = mmap.mmap(self._file.fileno(), 0, access=mmap.ACCESS_READ) if size else b""
+            self.eof = True
+        if self._stream is not None:
+            self.buf = bytearray()
+
+    def close(self):
+        if isinstance(self.buf, mmap.mmap):
+            self.buf.close()
+        for handle in (self._stream, self._file):
+            if handle is not None:
+                handle.close()
+
+    def _refill(self) -> bool:
+        if self.eof:
+            return False
+        if self.pos > 0:    # drop what the frames before have consumed
+            del self.buf[:self.pos]
+            self.pos = 0
+        try:
+            data = self._stream.read(CHUNK)
+        except (OSError, EOFError) as exc:
+            raise DumpFormatError(f"{self.path}: cannot decompress ({exc})") from None
+        if not data:
+            self.eof = True
+            return False
+        self.buf += data
+        return True
+
+    def readline(self) -> bytes | None:
+        """The next line without its newline; None at the end of the file."""
+        while True:
+            end = self.buf.find(b"\n", self.pos)
+            if end >= 0:
+                line = bytes(self.buf[self.pos:end])
+                self.pos = end + 1
+                self.lineno += 1
+                return line
+            if not self._refill():
+                if self.pos >= len(self.buf):
+                    return None
+                line = bytes(self.buf[self.pos:])
+                self.pos = len(self.buf)
+                self.lineno += 1
+                return line
+
+    def numbers(self, count: int) -> np.ndarray:
+        """Up to ``count`` whitespace-separated numbers, across refills of the buffer."""
+        parts, have = [], 0
+        while have < count:
+            values = self._parse(count - have, hold_back_cut=not self.eof)
+            parts.append(values)
+            have += len(values)
+            if have == count:
+                break
+            if not self._refill():    # the end: parse what was held back
+                values = self._parse(count - have, hold_back_cut=False)
+                parts.append(values)
+                have += len(values)
+                break
+        return np.concatenate(parts) if len(parts) != 1 else parts[0]
+
+    def _parse(self, want: int, hold_back_cut: bool) -> np.ndarray:
+        try:
+            values, end = parse_doubles(self.buf, self.pos, want)
+        except ParseError as exc:
+            tail = bytes(memoryview(self.buf)[exc.offset:])
+            if hold_back_cut and not tail.split(maxsplit=1)[1:]:
+                # a number cut by the end of the chunk ("-", "1.5e"): stop before it
+                values, end = parse_doubles(self.buf, self.pos, want, stop=exc.offset)
+                self.lineno += _newlines(self.buf, self.pos, end)
+                self.pos = end
+                return values
+            bad = bytes(self.buf[exc.offset:exc.offset + 40]).split()[0].decode(errors="replace")
+            line = self.lineno + _newlines(self.buf, self.pos, exc.offset) + 1
+            raise DumpFormatError(f"{self.path}:{line}: '{bad}' is not a number") from None
+        # a number that touches the end of a chunk may continue in the next one
+        if (hold_back_cut and values.size and end >= len(self.buf)
+                and self.buf[len(self.buf) - 1:] not in (b" ", b"\t", b"\n", b"\r")):
+            values = values[:-1]
+            while end > self.pos and self.buf[end - 1:end] not in (b" ", b"\t", b"\n", b"\r"):
+                end -= 1
+        self.lineno += _newlines(self.buf, self.pos, end)
+        self.pos = end
+        return values
+
+
+def _newlines(buf, start: int, end: int) -> int:
+    return bytes(memoryview(buf)[start:end]).count(b"\n")
+
+
+def _line(source: _ByteSource) -> bytes:
+    line = source.readline()
+    if line is None:
+        raise DumpFormatError(f"{source.path}:{source.lineno + 1}: file ends inside a frame")
+    return line
+
+
+def _ints(source: _ByteSource, what: str) -> list[int]:
+    text = _line(source)
+    try:
+        return [int(w) for w in text.split()]
+    except ValueError:
+        raise DumpFormatError(f"{source.path}:{source.lineno}: expected {what}, found "
+                              f"'{text.decode(errors='replace').strip()}'") from None
+
+
+def _expect(source: _ByteSource, prefix: bytes) -> bytes:
+    line = _line(source)
+    if not line.startswith(prefix):
+        raise DumpFormatError(f"{source.path}:{source.lineno}: expected '{prefix.decode(errors='replace')}', "
+                              f"found '{line.decode(errors='replace').strip()}'")
+    return line
+
+
+def _text_frames(path: Path) -> Iterator[Frame]:
+    source = _ByteSource(path)
+    try:
+        frames = 0
+        while True:
+            head = source.readline()
+            while head is not None and not head.strip():    # blank lines between frames
+                head = source.readline()
+            if head is None:
+                if frames == 0:
+                    raise DumpFormatError(f"{path}: empty file, no frames")
+                return
+            if not head.startswith(b"ITEM: TIMESTEP"):
+                raise DumpFormatError(f"{path}:{source.lineno}: expected 'ITEM: TIMESTEP', found "
+                                      f"'{head.decode(errors='replace').strip()}'")
+            time = None
+            step = _ints(source, "a timestep")
+            if len(step) != 1:
+                raise DumpFormatError(f"{path}:{source.lineno}: expected one timestep value")
+            item = _expect(source, b"ITEM:")
+            if item.startswith(b"ITEM: TIME"):
+                try:
+                    time = float(_line(source))
+                except ValueError:
+                    raise DumpFormatError(f"{path}:{source.lineno}: bad time value") from None
+                item = _line(source)
+            if not item.startswith(b"ITEM: NUMBER OF ATOMS"):
+                raise DumpFormatError(f"{path}:{source.lineno}: expected 'ITEM: NUMBER OF ATOMS'")
+            natoms = _ints(source, "the number of atoms")
+            if len(natoms) != 1 or natoms[0] < 0:
+                raise DumpFormatError(f"{path}:{source.lineno}: bad number of atoms")
+            natoms = natoms[0]
+            words = _expect(source, b"ITEM: BOX BOUNDS").split()[3:]
+            triclinic = words[:3] == [b"xy", b"xz", b"yz"]
+            bounds = []
+            for _ in range(3):
+                line = _line(source)
+                try:
+                    bounds.append([float(w) for w in line.split()])
+                except ValueError:
+                    bounds = None
+                if bounds is None or len(bounds[-1]) != (3 if triclinic else 2):
+                    raise DumpFormatError(f"{path}:{source.lineno}: bad box bounds line "
+                                          f"'{line.decode(errors='replace').strip()}'")
+            bounds = np.array(bounds)
+            names = [w.decode(errors="replace") for w in _expect(source, b"ITEM: ATOMS").split()[2:]]
+            if not names:
+                raise DumpFormatError(f"{path}:{source.lineno}: 'ITEM: ATOMS' names no columns")
+            first_line = source.lineno + 1
+            values = source.numbers(natoms * len(names))
+            if values.size != natoms * len(names):
+                raise DumpFormatError(f"{path}:{first_line}: frame at step {step[0]} has "
+                                      f"{values.size} values, expected {natoms} x {len(names)} "
+                                      f"(truncated file?)")
+            _check_row_ends(source, path, step[0])
+            table = values.reshape(natoms, len(names))
+            frames += 1
+            yield Frame(timestep=step[0], box=bounds[:, :2], columns=_sorted_columns(table, names),
+                        boundary=" ".join(w.decode(errors="replace") for w in (words[3:] if triclinic else words)),
+                        tilt=bounds[:, 2].copy() if triclinic else None, time=time)
+    finally:
+        source.close()
+
+
+def _check_row_ends(source: _ByteSource, path: Path, step: int) -> None:
+    """After the last number of a frame only spaces may remain on its line."""
+    rest = source.readline()
+    if rest is not None and rest.strip():
+        raise DumpFormatError(f"{path}:{source.lineno}: frame at step {step} has more values "
+                              f"than its atom count and columns allow")
+
+
+# ---------------------------------------------------------------------------
+# binary dumps
+
+MAGIC = b"DUMPCUSTOM"
+
+
+def _binary_frames(path: Path) -> Iterator[Frame]:
+    with open(path, "rb") as fh:
+        data = mmap.mmap(fh.fileno(), 0, access=mmap.ACCESS_READ) if path.stat().st_size else b""
+    try:
+        pos, size = 0, len(data)
+        if size == 0:
+            raise DumpFormatError(f"{path}: empty file, no frames")
+
+        def take(fmt: str):
+            nonlocal pos
+            n = struct.calcsize(fmt)
+            if pos + n > size:
+                raise DumpFormatError(f"{path}: byte {pos}: file ends inside a frame")
+            out = struct.unpack_from(fmt, data, pos)
+            pos += n
+            return out
+
+        while pos < size:
+            start = pos
+            (marker,) = take("<q")
+            names = None
+            time = None
+            if marker < 0:
+                length = -marker
+                if length != len(MAGIC) or data[pos:pos + length] != MAGIC:
+                    raise DumpFormatError(f"{path}: byte {start}: not a LAMMPS binary dump "
+                                          f"(no DUMPCUSTOM header)")
+                pos += length
+                endian, revision = take("<ii")
+                if endian != 1:
+                    raise DumpFormatError(f"{path}: byte {start}: written with another byte order")
+                if revision > 2:
+                    raise DumpFormatError(f"{path}: byte {start}: binary revision {revision} "
+                                          f"is newer than this reader (2)")
+                (step,) = take("<q")
+            else:
+                step = marker
+            (natoms,) = take("<q")
+            (triclinic,) = take("<i")
+            if triclinic not in (0, 1):
+                raise DumpFormatError(f"{path}: byte {start}: triclinic flag {triclinic} "
+                                      f"(general triclinic boxes) is not supported")
+            codes = take("<6i")
+            box = np.array(take("<6d")).reshape(3, 2)
+            tilt = np.array(take("<3d")) if triclinic else None
+            (size_one,) = take("<i")
+            if marker < 0:
+                (unit_len,) = take("<i")
+                pos += max(unit_len, 0)
+                (time_flag,) = take("<b")
+                if time_flag:
+                    (time,) = take("<d")
+                (col_len,) = take("<i")
+                if col_len < 0 or pos + col_len > size:
+                    raise DumpFormatError(f"{path}: byte {pos}: bad column-name length {col_len}")
+                names = bytes(data[pos:pos + col_len]).decode(errors="replace").split()
+                pos += col_len
+            (nchunk,) = take("<i")
+            if natoms < 0 or size_one < 1 or nchunk < 0:
+                raise DumpFormatError(f"{path}: byte {start}: bad frame header "
+                                      f"(atoms {natoms}, columns {size_one}, chunks {nchunk})")
+            names = names or [f"c{k + 1}" for k in range(size_one)]
+            if len(names) != size_one:
+                raise DumpFormatError(f"{path}: byte {start}: {len(names)} column names for "
+                                      f"{size_one} columns")
+            chunks = []
+            for _ in range(nchunk):
+                (n,) = take("<i")
+                if n < 0 or pos + 8 * n > size:
+                    raise DumpFormatError(f"{path}: byte {pos}: chunk of {n} values runs past "
+                                          f"the end of the file")
+                chunks.append(np.frombuffer(data, dtype="<f8", count=n, offset=pos))
+                pos += 8 * n
+            values = np.concatenate(chunks) if chunks else np.empty(0)
+            del chunks    # views into the map; it cannot close while they live
+            if values.size != natoms * size_one:
+                raise DumpFormatError(f"{path}: byte {start}: frame at step {step} has "
+                                      f"{values.size} values, expected {natoms} x {size_one}")
+            table = values.reshape(natoms, size_one)
+            boundary = " ".join(BOUNDARY_CODES.get(codes[2 * d], "?") + BOUNDARY_CODES.get(codes[2 * d + 1], "?")
+                                for d in range(3))
+            yield Frame(timestep=step, box=box, columns=_sorted_columns(table, names),
+                        boundary=boundary, tilt=tilt, time=time)
+    finally:
+        if isinstance(data, mmap.mmap):
+            data.close()
+
+
+# ---------------------------------------------------------------------------
+
+def is_binary(path: str | Path) -> bool:
+    return Path(path).suffix == ".bin"
 
 
 def iter_frames(path: str | Path) -> Iterator[Frame]:
-    """Yield the frames of a text dump one at a time."""
+    """Yield the frames of a dump one at a time (binary for ``.bin``, text otherwise)."""
     path = Path(path)
-    with _open(path) as fh:
-        lineno = 0
-
-        def line(expect: str | None = None) -> str:
-            nonlocal lineno
-            text = fh.readline()
-            lineno += 1
-            if not text:
-                raise DumpFormatError(f"{path}:{lineno}: file ends inside a frame")
-            if expect is not None and not text.startswith(expect):
-                raise DumpFormatError(f"{path}:{lineno}: expected '{expect}', found '{text.strip()}'")
-            return text
-
-        while True:
-            head = fh.readline()
-            lineno += 1
-            if not head:
-                return
-            if not head.startswith("ITEM: TIMESTEP"):
-                raise DumpFormatError(f"{path}:{lineno}: expected 'ITEM: TIMESTEP', found '{head.strip()}'")
-            try:
-                timestep = int(line().split()[0])
-                line("ITEM: NUMBER OF ATOMS")
-                natoms = int(line().split()[0])
-            except (ValueError, IndexError) as exc:
-                raise DumpFormatError(f"{path}:{lineno}: bad number ({exc})") from None
-            box_head = line("ITEM: BOX BOUNDS").split()[3:]
-            triclinic = box_head[:3] == ["xy", "xz", "yz"]
-            bounds = np.array([line().split() for _ in range(3)], dtype=float)
-            atoms_head = line("ITEM: ATOMS").split()[2:]
-            block = [fh.readline() for _ in range(natoms)]
-            lineno += natoms
-            values = np.array(" ".join(block).split(), dtype=float)
-            if values.size != natoms * len(atoms_head):
-                raise DumpFormatError(f"{path}:{lineno}: frame at step {timestep} has "
-                                      f"{values.size} values, expected {natoms} x {len(atoms_head)}")
-            table = values.reshape(natoms, len(atoms_head))
-            if "id" in atoms_head:
-                table = table[np.argsort(table[:, atoms_head.index("id")], kind="stable")]
-            columns = {name: table[:, k].copy() for k, name in enumerate(atoms_head)}
-            yield Frame(timestep=timestep, box=bounds[:, :2], columns=columns,
-                        boundary=" ".join(box_head[3:] if triclinic else box_head),
-                        tilt=bounds[:, 2] if triclinic else None)
+    if not path.is_file():
+        raise DumpFormatError(f"{path}: no such file")
+    return _binary_frames(path) if is_binary(path) else _text_frames(path)
 
 
 def read_last(path: str | Path) -> Frame:
@@ -97,3 +395,21 @@ def read_last(path: str | Path) -> Frame:
     if last is None:
         raise DumpFormatError(f"{path}: no frames")
     return last
+
+
+def to_universe(path: str | Path):
+    """An MDAnalysis ``Universe`` holding every frame's x, y, z (constant atom count only)."""
+    import MDAnalysis as mda
+    from MDAnalysis.coordinates.memory import MemoryReader
+
+    frames = list(iter_frames(path))
+    if not frames:
+        raise DumpFormatError(f"{path}: no frames")
+    counts = {f.natoms for f in frames}
+    if len(counts) != 1:
+        raise DumpFormatError(f"{path}: atom count changes between frames ({sorted(counts)}); "
+                              f"MDAnalysis needs a constant count")
+    coords = np.stack([np.column_stack([f["x"], f["y"], f["z"]]) for f in frames])
+    universe = mda.Universe.empty(frames[0].natoms, trajectory=False)
+    universe.load_new(coords, format=MemoryReader, order="fac")
+    return universe
