@@ -17,9 +17,10 @@ def _load():
     if not _LIB_PATH.exists():
         raise ImportError(f"{_LIB_PATH} is missing: run `make setup` to build it")
     lib = ctypes.CDLL(str(_LIB_PATH))
-    lib.ga_parse_doubles.restype = ctypes.c_long
-    lib.ga_parse_doubles.argtypes = [ctypes.c_void_p, ctypes.c_long, ctypes.c_void_p,
-                                     ctypes.c_long, ctypes.POINTER(ctypes.c_long)]
+    lib.ga_parse_table.restype = ctypes.c_long
+    lib.ga_parse_table.argtypes = [ctypes.c_void_p, ctypes.c_long, ctypes.c_void_p, ctypes.c_long,
+                                   ctypes.c_long, ctypes.c_long, ctypes.c_long,
+                                   ctypes.POINTER(ctypes.c_long)]
     return lib
 
 
@@ -34,19 +35,28 @@ class ParseError(ValueError):
         self.offset = offset
 
 
-def parse_doubles(buf, start: int, want: int, stop: int | None = None) -> tuple[np.ndarray, int]:
-    """Parse up to ``want`` numbers from ``buf[start:stop]``: (values, offset after the last).
+def parse_into(buf, start: int, stop: int, table: np.ndarray, first: int, want: int) -> tuple[int, int]:
+    """Parse up to ``want`` numbers of ``buf[start:stop]`` into ``table``.
 
-    Fewer values come back when the buffer ends first. ``buf`` is any
+    ``table`` is a C-contiguous float64 array of shape (ncols, nrows), filled
+    as if the text were its transpose: value ``first + k`` of the row-major
+    text lands in ``table[(first + k) % ncols, (first + k) // ncols]``.
+    Returns (numbers parsed, offset after the last). ``buf`` is any
     contiguous byte buffer (bytes, bytearray, mmap); it is not copied.
     """
     raw = np.frombuffer(buf, dtype=np.uint8)
-    end = raw.size if stop is None else stop
-    out = np.empty(want, dtype=np.float64)
+    ncols, nrows = table.shape
     used = ctypes.c_long(0)
-    n = _lib.ga_parse_doubles(raw.ctypes.data + start, end - start, out.ctypes.data, want,
-                              ctypes.byref(used))
+    n = _lib.ga_parse_table(raw.ctypes.data + start, stop - start, table.ctypes.data, want, first,
+                            nrows, ncols, ctypes.byref(used))
     del raw
     if n < 0:
         raise ParseError(start + (-1 - n))
-    return out[:n], start + used.value
+    return n, start + used.value
+
+
+def parse_doubles(buf, start: int, want: int, stop: int | None = None) -> tuple[np.ndarray, int]:
+    """Up to ``want`` numbers from ``buf[start:stop]`` as a flat array, and the end offset."""
+    out = np.empty((1, want), dtype=np.float64)
+    n, end = parse_into(buf, start, len(buf) if stop is None else stop, out, 0, want)
+    return out[0, :n], end

@@ -2,8 +2,10 @@
 
 * One frame is in memory at a time; atom counts may change between frames.
 * Values are float64, rows are sorted by ``id`` when the dump has that column.
-* Text numbers go through a native ``std::from_chars`` parser
-  (``_native/fastparse.cpp``); binary frames are read straight into numpy.
+* Text is read in chunks and its numbers go through a native
+  ``std::from_chars`` parser (``_native/fastparse.cpp``) straight into a
+  column-major table; binary frames are mapped and transposed by numpy.
+* Each column is a contiguous row of one (ncols, natoms) float64 table.
 * Malformed input raises :class:`DumpFormatError`, naming the file and the
   line (text) or byte offset (binary).
 
@@ -26,7 +28,7 @@ from typing import Iterator
 
 import numpy as np
 
-from postprocess._fastparse import ParseError, parse_doubles
+from postprocess._fastparse import ParseError, parse_into
 
 CHUNK = 1 << 22    # bytes read per refill of a compressed stream
 BOUNDARY_CODES = {0: "p", 1: "f", 2: "s", 3: "m"}
@@ -61,29 +63,43 @@ class Frame:
         return name in self.columns
 
 
-def _sorted_columns(table: np.ndarray, names: list[str]) -> dict[str, np.ndarray]:
+def _id_order(ids: np.ndarray) -> np.ndarray | None:
+    """The permutation that sorts ``ids``, or None when they are sorted already."""
+    if ids.size < 2 or np.all(ids[1:] > ids[:-1]):
+        return None
+    lo, n = ids.min(), ids.size
+    if ids.max() - lo + 1 == n:    # a permutation of a range: place, do not sort
+        order = np.empty(n, dtype=np.int64)
+        slots = (ids - lo).astype(np.int64)
+        order[slots] = np.arange(n)
+        if np.array_equal(ids[order], np.arange(lo, lo + n, dtype=ids.dtype)):
+            return order
+    return np.argsort(ids, kind="stable")
+
+
+def _columns_by_id(table: np.ndarray, names: list[str]) -> dict[str, np.ndarray]:
+    """Columns (rows of a C-contiguous (ncols, natoms) table), sorted by id if present."""
     if "id" in names:
-        ids = table[:, names.index("id")]
-        if ids.size > 1 and np.any(ids[1:] < ids[:-1]):
-            table = table[np.argsort(ids, kind="stable")]
-    return {name: np.ascontiguousarray(table[:, k]) for k, name in enumerate(names)}
+        order = _id_order(table[names.index("id")])
+        if order is not None:
+            table = np.take(table, order, axis=1)
+    return {name: table[k] for k, name in enumerate(names)}
 
 
 # ---------------------------------------------------------------------------
 # text dumps
 
 class _ByteSource:
-    """Bytes of a text dump with line and number access, refilled on demand."""
+    """Bytes of a text dump, read in chunks, with line and number access."""
 
     def __init__(self, path: Path):
         self.path = path
-        self._file = None
-        self._stream = None
-        self.buf: bytes | bytearray | mmap.mmap = b""
+        self.buf = bytearray()
         self.pos = 0
         self.lineno = 0
         self.eof = False
         if path.suffix == ".gz":
+            self._file = None
             self._stream = gzip.open(path, "rb")
         elif path.suffix == ".zst":
             import zstandard
@@ -91,16 +107,10 @@ class _ByteSource:
             self._file = open(path, "rb")
             self._stream = zstandard.ZstdDecompressor().stream_reader(self._file)
         else:
-            self._file = open(path, "rb")
-            size = path.stat().st_size
-            self.buf = mmap.mmap(self._file.fileno(), 0, access=mmap.ACCESS_READ) if size else b""
-            self.eof = True
-        if self._stream is not None:
-            self.buf = bytearray()
+            self._file = None
+            self._stream = open(path, "rb")
 
     def close(self):
-        if isinstance(self.buf, mmap.mmap):
-            self.buf.close()
         for handle in (self._stream, self._file):
             if handle is not None:
                 handle.close()
@@ -113,7 +123,7 @@ class _ByteSource:
             self.pos = 0
         try:
             data = self._stream.read(CHUNK)
-        except (OSError, EOFError) as exc:
+        except (OSError, EOFError, ValueError) as exc:
             raise DumpFormatError(f"{self.path}: cannot decompress ({exc})") from None
         if not data:
             self.eof = True
@@ -138,49 +148,42 @@ class _ByteSource:
                 self.lineno += 1
                 return line
 
-    def numbers(self, count: int) -> np.ndarray:
-        """Up to ``count`` whitespace-separated numbers, across refills of the buffer."""
-        parts, have = [], 0
-        while have < count:
-            values = self._parse(count - have, hold_back_cut=not self.eof)
-            parts.append(values)
-            have += len(values)
-            if have == count:
+    def read_table(self, nrows: int, ncols: int) -> tuple[np.ndarray, int]:
+        """A (ncols, nrows) table of the next nrows*ncols numbers, and how many were found."""
+        table = np.empty((ncols, nrows), dtype=np.float64)
+        want, have = nrows * ncols, 0
+        while have < want:
+            have += self._parse(table, have, want - have, hold_back_cut=not self.eof)
+            if have == want:
                 break
             if not self._refill():    # the end: parse what was held back
-                values = self._parse(count - have, hold_back_cut=False)
-                parts.append(values)
-                have += len(values)
+                have += self._parse(table, have, want - have, hold_back_cut=False)
                 break
-        return np.concatenate(parts) if len(parts) != 1 else parts[0]
+        return table, have
 
-    def _parse(self, want: int, hold_back_cut: bool) -> np.ndarray:
+    def _parse(self, table: np.ndarray, first: int, want: int, hold_back_cut: bool) -> int:
+        stop = len(self.buf)
         try:
-            values, end = parse_doubles(self.buf, self.pos, want)
+            n, end = parse_into(self.buf, self.pos, stop, table, first, want)
         except ParseError as exc:
-            tail = bytes(memoryview(self.buf)[exc.offset:])
+            tail = bytes(self.buf[exc.offset:])
             if hold_back_cut and not tail.split(maxsplit=1)[1:]:
                 # a number cut by the end of the chunk ("-", "1.5e"): stop before it
-                values, end = parse_doubles(self.buf, self.pos, want, stop=exc.offset)
-                self.lineno += _newlines(self.buf, self.pos, end)
-                self.pos = end
-                return values
-            bad = bytes(self.buf[exc.offset:exc.offset + 40]).split()[0].decode(errors="replace")
-            line = self.lineno + _newlines(self.buf, self.pos, exc.offset) + 1
-            raise DumpFormatError(f"{self.path}:{line}: '{bad}' is not a number") from None
-        # a number that touches the end of a chunk may continue in the next one
-        if (hold_back_cut and values.size and end >= len(self.buf)
-                and self.buf[len(self.buf) - 1:] not in (b" ", b"\t", b"\n", b"\r")):
-            values = values[:-1]
-            while end > self.pos and self.buf[end - 1:end] not in (b" ", b"\t", b"\n", b"\r"):
-                end -= 1
-        self.lineno += _newlines(self.buf, self.pos, end)
+                n, end = parse_into(self.buf, self.pos, exc.offset, table, first, want)
+            else:
+                bad = tail.split()[0][:40].decode(errors="replace")
+                line = self.lineno + self.buf.count(b"\n", self.pos, exc.offset) + 1
+                raise DumpFormatError(f"{self.path}:{line}: '{bad}' is not a number") from None
+        else:
+            # a number that touches the end of a chunk may continue in the next one;
+            # its slot in the table is parsed again after the refill
+            if hold_back_cut and n and end >= stop and self.buf[stop - 1] not in b" \t\n\r":
+                n -= 1
+                while end > self.pos and self.buf[end - 1] not in b" \t\n\r":
+                    end -= 1
+        self.lineno += self.buf.count(b"\n", self.pos, end)
         self.pos = end
-        return values
-
-
-def _newlines(buf, start: int, end: int) -> int:
-    return bytes(memoryview(buf)[start:end]).count(b"\n")
+        return n
 
 
 def _line(source: _ByteSource) -> bytes:
@@ -256,15 +259,14 @@ def _text_frames(path: Path) -> Iterator[Frame]:
             if not names:
                 raise DumpFormatError(f"{path}:{source.lineno}: 'ITEM: ATOMS' names no columns")
             first_line = source.lineno + 1
-            values = source.numbers(natoms * len(names))
-            if values.size != natoms * len(names):
+            table, found = source.read_table(natoms, len(names))
+            if found != natoms * len(names):
                 raise DumpFormatError(f"{path}:{first_line}: frame at step {step[0]} has "
-                                      f"{values.size} values, expected {natoms} x {len(names)} "
+                                      f"{found} values, expected {natoms} x {len(names)} "
                                       f"(truncated file?)")
             _check_row_ends(source, path, step[0])
-            table = values.reshape(natoms, len(names))
             frames += 1
-            yield Frame(timestep=step[0], box=bounds[:, :2], columns=_sorted_columns(table, names),
+            yield Frame(timestep=step[0], box=bounds[:, :2], columns=_columns_by_id(table, names),
                         boundary=" ".join(w.decode(errors="replace") for w in (words[3:] if triclinic else words)),
                         tilt=bounds[:, 2].copy() if triclinic else None, time=time)
     finally:
@@ -350,23 +352,22 @@ def _binary_frames(path: Path) -> Iterator[Frame]:
             if len(names) != size_one:
                 raise DumpFormatError(f"{path}: byte {start}: {len(names)} column names for "
                                       f"{size_one} columns")
-            chunks = []
+            spans = []
             for _ in range(nchunk):
                 (n,) = take("<i")
-                if n < 0 or pos + 8 * n > size:
+                if n < 0 or pos + 8 * n > size or n % size_one:
                     raise DumpFormatError(f"{path}: byte {pos}: chunk of {n} values runs past "
-                                          f"the end of the file")
-                chunks.append(np.frombuffer(data, dtype="<f8", count=n, offset=pos))
+                                          f"the end of the file or splits a row")
+                spans.append((pos, n))
                 pos += 8 * n
-            values = np.concatenate(chunks) if chunks else np.empty(0)
-            del chunks    # views into the map; it cannot close while they live
-            if values.size != natoms * size_one:
+            count = sum(n for _, n in spans)
+            if count != natoms * size_one:
                 raise DumpFormatError(f"{path}: byte {start}: frame at step {step} has "
-                                      f"{values.size} values, expected {natoms} x {size_one}")
-            table = values.reshape(natoms, size_one)
+                                      f"{count} values, expected {natoms} x {size_one}")
+            table = _binary_table(data, spans, natoms, size_one)
             boundary = " ".join(BOUNDARY_CODES.get(codes[2 * d], "?") + BOUNDARY_CODES.get(codes[2 * d + 1], "?")
                                 for d in range(3))
-            yield Frame(timestep=step, box=box, columns=_sorted_columns(table, names),
+            yield Frame(timestep=step, box=box, columns=_columns_by_id(table, names),
                         boundary=boundary, tilt=tilt, time=time)
     finally:
         if isinstance(data, mmap.mmap):
@@ -374,6 +375,18 @@ def _binary_frames(path: Path) -> Iterator[Frame]:
 
 
 # ---------------------------------------------------------------------------
+
+def _binary_table(data, spans, natoms: int, ncols: int) -> np.ndarray:
+    """Copy the chunks at ``spans`` into a column-major (ncols, natoms) table."""
+    table = np.empty((ncols, natoms), dtype=np.float64)
+    row = 0
+    for offset, n in spans:
+        rows = n // ncols
+        chunk = np.frombuffer(data, dtype="<f8", count=n, offset=offset)
+        table[:, row:row + rows] = chunk.reshape(rows, ncols).T
+        row += rows
+    return table    # the views die with this frame, so the map can close
+
 
 def is_binary(path: str | Path) -> bool:
     return Path(path).suffix == ".bin"

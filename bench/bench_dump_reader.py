@@ -1,0 +1,109 @@
+"""Dump-reading speed: postprocess.dump against MDAnalysis, np.loadtxt and OVITO.
+
+Writes 32,000 atoms x 50 frames as text and binary with LAMMPS
+(bench/in.dump_frames), then times a full pass over every frame with each
+reader in the same run and prints MB/s and the ratio to our text reader.
+OVITO is timed when ``import ovito`` works (``pip install ovito``).
+
+    python bench/bench_dump_reader.py [--repeats R]
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+from postprocess.dump import iter_frames  # noqa: E402
+from workflows.deck_runner import run_deck  # noqa: E402
+
+
+def ours(path):
+    total = 0.0
+    for frame in iter_frames(path):
+        total += frame["x"][0]
+    return total
+
+
+def loadtxt(path):
+    total = 0.0
+    with open(path) as fh:
+        while fh.readline():
+            for _ in range(2):
+                fh.readline()
+            natoms = int(fh.readline())
+            for _ in range(5):
+                fh.readline()
+            block = [fh.readline() for _ in range(natoms)]
+            table = np.loadtxt(block)
+            total += table[np.argsort(table[:, 0])][0, 2]
+    return total
+
+
+def mdanalysis(path):
+    import MDAnalysis as mda
+
+    universe = mda.Universe(str(path), format="LAMMPSDUMP", lammps_coordinate_convention="unscaled")
+    total = 0.0
+    for ts in universe.trajectory:
+        total += ts.positions[0, 0]
+    return total
+
+
+def ovito_reader(path):
+    from ovito.io import import_file
+
+    pipeline = import_file(str(path))
+    total = 0.0
+    for k in range(pipeline.source.num_frames):
+        data = pipeline.compute(k)
+        total += data.particles.positions[0, 0]
+    return total
+
+
+def best_time(fn, path, repeats):
+    times = []
+    for _ in range(repeats):
+        start = time.perf_counter()
+        fn(path)
+        times.append(time.perf_counter() - start)
+    return min(times)
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--repeats", type=int, default=3)
+    args = parser.parse_args(argv)
+    with tempfile.TemporaryDirectory() as tmp:
+        out = Path(tmp)
+        run_deck("bench/in.dump_frames", out, {})
+        text, binary = out / "dump.txt", out / "dump.bin"
+        cases = [("postprocess.dump text", ours, text), ("postprocess.dump binary", ours, binary),
+                 ("np.loadtxt per frame", loadtxt, text), ("MDAnalysis LAMMPSDUMP", mdanalysis, text)]
+        try:
+            import ovito.io  # noqa: F401
+
+            cases.append(("OVITO import_file", ovito_reader, text))
+        except ImportError:
+            print("OVITO: not installed (pip install ovito), not timed")
+        rows = []
+        for name, fn, path in cases:
+            repeats = args.repeats if fn in (ours, ovito_reader) else 1
+            rows.append((name, path.stat().st_size, best_time(fn, path, repeats)))
+    ref = rows[0][2]
+    print(f"\n32,000 atoms x 50 frames; text {rows[0][1] / 1e6:.0f} MB, binary {rows[1][1] / 1e6:.0f} MB")
+    print(f"{'reader':<26} {'time [s]':>9} {'MB/s':>8} {'vs ours (text)':>15}")
+    for name, size, t in rows:
+        print(f"{name:<26} {t:>9.3f} {size / t / 1e6:>8.0f} {t / ref:>14.2f}x")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
