@@ -1,0 +1,212 @@
+"""``postprocess`` command line: one subcommand per analysis, shared output options.
+
+    postprocess info FILE
+    postprocess runout DUMP... --json OUT [--csv OUT] [--plot OUT.png] [options]
+    postprocess impact FORCEFILE... --normal NX NY NZ --json OUT [--columns A,B,C] [--dt DT]
+    postprocess segregation DUMP... --json OUT [--csv OUT] [--plot OUT.png] [options]
+
+Exit codes: 0 success, 2 bad input (one line on stderr naming the file and
+the frame or line; no traceback). Outputs are written under a temporary name
+and renamed, so a failed run leaves none.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from tqdm import tqdm
+
+from postprocess import output
+from postprocess.dump import DumpFormatError, iter_frames
+from postprocess.forcefile import ForceFileError, read_force_file
+
+
+class UsageError(Exception):
+    pass
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message):    # one line, exit 2, as for any other bad input
+        raise UsageError(f"{self.prog}: {message}")
+
+
+class _Frames:
+    """Frames of several dumps in order, remembering where the current one came from."""
+
+    def __init__(self, paths, progress=True):
+        self.paths = [Path(p) for p in paths]
+        self.where = ""
+        self.progress = progress
+        self.last = None
+
+    def __iter__(self):
+        bar = tqdm(desc="frames", unit="frame", disable=not (self.progress and sys.stderr.isatty()))
+        for path in self.paths:
+            self.where = str(path)
+            for frame in iter_frames(path):
+                self.where = f"{path}: frame at step {frame.timestep}"
+                self.last = frame
+                bar.update()
+                yield frame
+        bar.close()
+
+
+def _add_outputs(p, csv=True, plot=True):
+    p.add_argument("--json", required=True, type=Path, help="results as JSON")
+    if csv:
+        p.add_argument("--csv", type=Path, help="series as CSV")
+    if plot:
+        p.add_argument("--plot", type=Path, help="figure as PNG")
+
+
+def _parser():
+    parser = _Parser(prog="postprocess", description="Analyses of LAMMPS dump and force files.")
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+
+    info = sub.add_parser("info", help="frames, atoms, columns and time range of a dump")
+    info.add_argument("file", type=Path)
+
+    runout = sub.add_parser("runout", help="centre-of-mass runout, mu = H_cm/L_cm, front, stop time")
+    runout.add_argument("files", nargs="+", type=Path)
+    runout.add_argument("--flow-axis", default="x", choices=["x", "y", "z"])
+    runout.add_argument("--vertical-axis", default=None, choices=["x", "y", "z"])
+    runout.add_argument("--g", type=float, default=9.81)
+    runout.add_argument("--base-level", type=float, default=0.0)
+    runout.add_argument("--dt", type=float, default=1.0, help="time per timestep (frames without time)")
+    runout.add_argument("--density", type=float, default=1.0)
+    runout.add_argument("--stop-ratio", type=float, default=1e-4)
+    _add_outputs(runout)
+
+    impact = sub.add_parser("impact", help="normal and shear impact force (study 001, eq. 4)")
+    impact.add_argument("files", nargs="+", type=Path, metavar="FORCEFILE")
+    impact.add_argument("--normal", nargs=3, type=float, required=True, metavar=("NX", "NY", "NZ"))
+    impact.add_argument("--columns", default=None, help="three force columns, comma-separated")
+    impact.add_argument("--dt", type=float, default=None, help="time per TimeStep")
+    _add_outputs(impact)
+
+    seg = sub.add_parser("segregation", help="Lorenz curves and Gini coefficients (study 003)")
+    seg.add_argument("files", nargs="+", type=Path)
+    seg.add_argument("--normal-axis", default=None, choices=["x", "y", "z"])
+    seg.add_argument("--layer", type=float, default=None, help="layer thickness (default d_s/4)")
+    seg.add_argument("--threshold", type=float, default=None, help="radius splitting small/large")
+    _add_outputs(seg)
+    return parser
+
+
+def _info(args):
+    frames = atoms_min = atoms_max = 0
+    first = last = None
+    columns = []
+    for frame in iter_frames(args.file):
+        if frames == 0:
+            atoms_min = atoms_max = frame.natoms
+            columns = list(frame.columns)
+            first = frame
+        atoms_min, atoms_max = min(atoms_min, frame.natoms), max(atoms_max, frame.natoms)
+        last = frame
+        frames += 1
+    atoms = str(atoms_min) if atoms_min == atoms_max else f"{atoms_min}..{atoms_max}"
+    print(f"file:      {args.file}")
+    print(f"frames:    {frames}")
+    print(f"atoms:     {atoms}")
+    print(f"columns:   {' '.join(columns)}")
+    print(f"timesteps: {first.timestep}..{last.timestep}")
+    if first.time is not None:
+        print(f"time:      {first.time:g}..{last.time:g}")
+
+
+def _runout(args):
+    from postprocess.plots import deposit_map
+    from postprocess.runout import Runout
+
+    analysis = Runout(flow_axis=args.flow_axis, vertical_axis=args.vertical_axis, g=args.g,
+                      base_level=args.base_level, dt=args.dt, density=args.density,
+                      stop_ratio=args.stop_ratio)
+    frames = _Frames(args.files)
+    _guarded(frames, lambda: analysis.run(frames))
+    r = analysis.results
+    _write(args, r, ["time", "front", "ek_over_ep_initial"],
+           zip(r["time"], r["front_series"], r["ek_over_ep_initial"]),
+           lambda path: deposit_map(frames.last, args.flow_axis, r["vertical_axis"], path))
+    print(f"mu_global = {r['mu_global']:.6g} (H_cm = {r['H_cm']:.6g}, L_cm = {r['L_cm']:.6g})")
+
+
+def _impact(args):
+    from postprocess.impact import Impact
+    from postprocess.plots import force_time
+
+    columns = [c.strip() for c in args.columns.split(",")] if args.columns else None
+    analysis = Impact(normal=args.normal, columns=columns, dt=args.dt)
+    analysis.run(read_force_file(p) for p in args.files)
+    r = analysis.results
+    rows = [(name, t, fn, fs) for name, o in r["obstacles"].items()
+            for t, fn, fs in zip(o["time"], o["normal"], o["shear"])]
+    _write(args, r, ["obstacle", "time", "normal", "shear"], rows,
+           lambda path: force_time(r["obstacles"], path))
+    for name, o in r["obstacles"].items():
+        print(f"{name}: peak_normal = {o['peak_normal']:.6g} at t = {o['time_of_peak']:.6g}, "
+              f"peak_shear = {o['peak_shear']:.6g}, impulse_normal = {o['impulse_normal']:.6g}")
+
+
+def _segregation(args):
+    from postprocess.plots import lorenz_curves
+    from postprocess.segregation import Segregation
+
+    analysis = Segregation(normal_axis=args.normal_axis, layer=args.layer, threshold=args.threshold)
+    frames = _Frames(args.files)
+    _guarded(frames, lambda: analysis.run(frames))
+    r = analysis.results
+    _write(args, r, ["depth_fraction", "lorenz_small", "lorenz_large"],
+           zip(r["depth_fraction"], r["lorenz_small"], r["lorenz_large"]),
+           lambda path: lorenz_curves(r, path))
+    print(f"gini_small = {r['gini_small']:.6g}, gini_large = {r['gini_large']:.6g}")
+
+
+def _guarded(frames: _Frames, work):
+    """Name the file and frame in errors raised while a frame is analysed."""
+    try:
+        work()
+    except (KeyError, ValueError) as exc:
+        if isinstance(exc, DumpFormatError):
+            raise
+        message = exc.args[0] if exc.args else str(exc)
+        raise DumpFormatError(f"{frames.where}: {message}") from None
+
+
+def _write(args, results, header, rows, plot):
+    outputs = [(args.json, lambda p: output.write_json(p, results))]
+    if getattr(args, "csv", None):
+        outputs.append((args.csv, lambda p: output.write_csv(p, header, rows)))
+    if getattr(args, "plot", None):
+        outputs.append((args.plot, plot))
+    for path, _ in outputs:
+        if not path.parent.is_dir():
+            raise DumpFormatError(f"{path}: its folder does not exist")
+    for path, writer in outputs:
+        writer(path)
+
+
+COMMANDS = {"info": _info, "runout": _runout, "impact": _impact, "segregation": _segregation}
+
+
+def main(argv=None) -> int:
+    try:
+        args = _parser().parse_args(argv)
+        COMMANDS[args.command](args)
+    except UsageError as exc:
+        print(exc, file=sys.stderr)
+        return 2
+    except (DumpFormatError, ForceFileError) as exc:
+        print(f"postprocess: {exc}", file=sys.stderr)
+        return 2
+    except (ValueError, KeyError, OSError) as exc:
+        message = exc.args[0] if isinstance(exc, KeyError) and exc.args else exc
+        print(f"postprocess: {message}", file=sys.stderr)
+        return 2
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

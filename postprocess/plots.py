@@ -1,0 +1,65 @@
+"""Plots of the analyses (matplotlib, PNG), coloured as the studies colour speeds.
+
+Study 001 colours speeds in five bands: 0, (0, 0.25], (0.25, 0.5],
+(0.5, 0.75] and (0.75, 1] x v_max (dark blue, light blue, green, yellow, red).
+"""
+
+from __future__ import annotations
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from postprocess.output import save_figure  # noqa: E402
+
+SPEED_BAND_COLOURS = ["#00008b", "#87cefa", "#2e8b57", "#ffd700", "#d62728"]
+
+
+def speed_bands(speed: np.ndarray, vmax: float | None = None) -> np.ndarray:
+    """Band index 0..4 of each speed: 0 at rest, then quarters of v_max."""
+    vmax = float(np.max(speed)) if vmax is None else vmax
+    if vmax <= 0:
+        return np.zeros(len(speed), dtype=int)
+    fraction = speed / vmax
+    return np.where(fraction <= 0, 0, np.clip(np.ceil(fraction * 4).astype(int), 1, 4))
+
+
+def force_time(obstacles: dict, path) -> None:
+    fig, axes = plt.subplots(2, 1, sharex=True, figsize=(7, 5))
+    for name, series in obstacles.items():
+        axes[0].plot(series["time"], series["normal"], label=name)
+        axes[1].plot(series["time"], series["shear"], label=name)
+    axes[0].set_ylabel("normal force")
+    axes[1].set_ylabel("shear force")
+    axes[1].set_xlabel("time")
+    axes[0].legend()
+    save_figure(fig, path)
+    plt.close(fig)
+
+
+def lorenz_curves(results: dict, path) -> None:
+    fig, ax = plt.subplots(figsize=(5, 5))
+    y = 100 * np.asarray(results["depth_fraction"])
+    ax.plot(y, 100 * np.asarray(results["lorenz_small"]), ":", label=f"small, G = {results['gini_small']:.2f}")
+    ax.plot(y, 100 * np.asarray(results["lorenz_large"]), "-", label=f"large, G = {results['gini_large']:.2f}")
+    ax.plot([0, 100], [0, 100], "k--", lw=0.8, label="perfect mixing")
+    ax.set_xlabel("depth from the top y/y_max [%]")
+    ax.set_ylabel("cumulative share [%]")
+    ax.legend()
+    save_figure(fig, path)
+    plt.close(fig)
+
+
+def deposit_map(frame, flow_axis: str, vertical_axis: str, path) -> None:
+    speed = np.sqrt(sum(frame[c] ** 2 for c in ("vx", "vy", "vz") if c in frame))
+    bands = speed_bands(speed)
+    fig, ax = plt.subplots(figsize=(8, 3))
+    ax.scatter(frame[flow_axis], frame[vertical_axis], s=2,
+               c=[SPEED_BAND_COLOURS[b] for b in bands])
+    ax.set_aspect("equal")
+    ax.set_xlabel(flow_axis)
+    ax.set_ylabel(vertical_axis)
+    save_figure(fig, path)
+    plt.close(fig)
