@@ -4,6 +4,7 @@
     postprocess runout DUMP... --json OUT [--csv OUT] [--plot OUT.png] [options]
     postprocess impact FORCEFILE... --normal NX NY NZ --json OUT [--columns A,B,C] [--dt DT]
     postprocess segregation DUMP... --json OUT [--csv OUT] [--plot OUT.png] [options]
+    postprocess packing DUMP... --json OUT [--csv OUT] [options]
 
 Exit codes: 0 success, 2 bad input (one line on stderr naming the file and
 the frame or line; no traceback). Outputs are written under a temporary name
@@ -92,7 +93,37 @@ def _parser():
     seg.add_argument("--layer", type=float, default=None, help="layer thickness (default d_s/4)")
     seg.add_argument("--threshold", type=float, default=None, help="radius splitting small/large")
     _add_outputs(seg)
+    pack = sub.add_parser("packing", help="radical Voronoi compactness, basal layer h_layer (study 003)")
+    pack.add_argument("files", nargs="+", type=Path)
+    pack.add_argument("--flow-axis", default="x", choices=["x", "y", "z"])
+    pack.add_argument("--normal-axis", default=None, choices=["x", "y", "z"])
+    pack.add_argument("--threshold", type=float, default=None, help="radius splitting small/large")
+    pack.add_argument("--basal-compactness", default="0.78",
+                      help="C of eq. 4.1: a number or 'measured' (default 0.78, the study's)")
+    _add_outputs(pack, plot=False)
     return parser
+
+
+def _packing(args):
+    from postprocess.packing import Packing
+
+    c = args.basal_compactness
+    if c != "measured":
+        try:
+            c = float(c)
+        except ValueError:
+            raise UsageError(f"postprocess packing: --basal-compactness must be a number or "
+                             f"'measured', got '{c}'") from None
+    analysis = Packing(flow_axis=args.flow_axis, normal_axis=args.normal_axis,
+                       threshold=args.threshold, basal_compactness=c)
+    frames = _Frames(args.files)
+    _guarded(frames, lambda: analysis.run(frames))
+    r = analysis.results
+    _write(args, r, ["timestep", "mean_compactness", "h_layer", "basal_omega"],
+           [(f["timestep"], f["mean_compactness"], f["h_layer"], f["basal_omega"]) for f in r["series"]],
+           None)
+    print(f"mean_compactness = {r['mean_compactness']:.6g}"
+          + (f", h_layer = {r['h_layer']:.6g}" if r.get("h_layer") is not None else ""))
 
 
 def _info(args):
@@ -188,7 +219,8 @@ def _write(args, results, header, rows, plot):
         writer(path)
 
 
-COMMANDS = {"info": _info, "runout": _runout, "impact": _impact, "segregation": _segregation}
+COMMANDS = {"info": _info, "runout": _runout, "impact": _impact, "segregation": _segregation,
+            "packing": _packing}
 
 
 def main(argv=None) -> int:

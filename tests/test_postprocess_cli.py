@@ -144,3 +144,28 @@ def test_bad_input_exits_2_with_one_line_and_no_output(tmp_path, capsys, index):
     assert "Traceback" not in err
     assert not (tmp_path / "out.json").exists()
     assert not list(tmp_path.glob(".*.tmp"))
+
+
+def test_packing_cli_on_a_hexagonal_packing(tmp_path):
+    import math
+
+    rows, k = [], 0
+    for j in range(12):
+        for i in range(12):
+            k += 1
+            rows.append((k, 1, 2 * (i + 0.5 * (j % 2)), math.sqrt(3) * j, 0, 0, 0, 1.0))
+    path = tmp_path / "hex.txt"
+    path.write_text(dump_text([(0, rows)]))
+    out = tmp_path / "p.json"
+    assert main(["packing", str(path), "--json", str(out)]) == 0
+    res = json.loads(out.read_text())
+    inner = [c for c in res["compactness"] if c is not None]
+    assert max(inner) == pytest.approx(math.pi / (2 * math.sqrt(3)), abs=1e-6)
+
+
+def test_packing_cli_refuses_a_word_for_compactness(tmp_path, capsys):
+    path = tmp_path / "d.txt"
+    path.write_text(dump_text([(0, [(1, 1, 0, 0, 0, 0, 0, 1)])]))
+    assert main(["packing", str(path), "--basal-compactness", "dense", "--json", str(tmp_path / "o.json")]) == 2
+    assert "--basal-compactness must be a number or 'measured', got 'dense'" in capsys.readouterr().err
+    assert not (tmp_path / "o.json").exists()

@@ -1,0 +1,193 @@
+"""Packing of a granular mass: radical Voronoi compactness and the basal layer (study 003).
+
+* Compactness of a particle = its area (2-D) or volume (3-D) over its cell in
+  the radical (Laguerre, power) tessellation, which puts the face between two
+  particles where their tangent lengths are equal, so a polydisperse packing
+  is divided fairly (the plain Voronoi split would give small beads too much
+  space). Study 003, section 2, Fig. 4 uses Voronoi cells for the same ratio.
+  The tessellation is computed by lifting each centre p to (p, |p|^2 - r^2)
+  and taking the lower convex hull (Aurenhammer 1987); cells of particles on
+  the convex hull of the set are unbounded and are left out (NaN).
+* Mean compactness = sum of particle areas / sum of their cell areas, over
+  bounded cells.
+* Basal-layer thickness, study 003 eq. 4.1: h_layer = pi sum d_i^2 / (4 C L),
+  the small beads of the basal layer spread over the deposit length L at
+  compactness C (0.78 in the study; ``basal_compactness='measured'`` uses the
+  measured compactness of those beads). A small bead belongs to the basal
+  layer when no large bead lies below it within its column (|dx| < r_l + r_s);
+  L is the span between the rear and front percentiles along the flow.
+* Mean angular velocity of those basal small beads (|omega|, when the dump has
+  omega columns).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from scipy.spatial import ConvexHull, QhullError
+
+from postprocess.analysis import Analysis
+from postprocess.runout import frame_dimension
+from postprocess.segregation import Segregation
+
+
+def power_cells(points: np.ndarray, radii: np.ndarray) -> list[np.ndarray | None]:
+    """Vertices of each particle's radical-tessellation cell; None where unbounded or empty."""
+    n, dim = points.shape
+    lifted = np.column_stack([points, np.einsum("ij,ij->i", points, points) - radii**2])
+    try:
+        hull = ConvexHull(lifted)
+    except QhullError as exc:
+        raise ValueError(f"the radical tessellation failed (degenerate positions?): {exc}") from None
+    lower = hull.equations[:, dim] < -1e-12
+    facets = hull.simplices[lower]
+    # power centre c of a facet: 2 (p_j - p_0) . c = w_j - w_0 with w = |p|^2 - r^2
+    p0 = points[facets[:, 0]]
+    a = 2.0 * (points[facets[:, 1:]] - p0[:, None, :])
+    b = lifted[facets[:, 1:], dim] - lifted[facets[:, 0], dim][:, None]
+    # qhull triangulates co-spherical sets (lattices) into some flat simplices;
+    # their centre is undefined and their neighbours carry the same vertex
+    scale = np.abs(a).max(axis=(1, 2)) ** dim
+    flat = np.abs(np.linalg.det(a)) <= 1e-10 * np.maximum(scale, 1e-300)
+    facets, a, b = facets[~flat], a[~flat], b[~flat]
+    centres = np.linalg.solve(a, b[..., None])[..., 0]
+    unbounded = np.zeros(n, dtype=bool)
+    unbounded[np.unique(hull.simplices[~lower])] = True
+    incident = [[] for _ in range(n)]
+    for f, vertices in enumerate(facets):
+        for v in vertices:
+            incident[v].append(f)
+    cells = []
+    for i in range(n):
+        if unbounded[i] or not incident[i]:
+            cells.append(None)
+        else:
+            cells.append(centres[incident[i]])
+    return cells
+
+
+def cell_measure(vertices: np.ndarray) -> float:
+    """Area (2-D) or volume (3-D) of the convex cell with these vertices."""
+    unique = np.unique(np.round(vertices, 12), axis=0)
+    if unique.shape[1] == 2:
+        centre = unique.mean(axis=0)
+        order = np.argsort(np.arctan2(unique[:, 1] - centre[1], unique[:, 0] - centre[0]))
+        x, y = unique[order, 0], unique[order, 1]
+        return 0.5 * abs(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1)))
+    try:
+        return float(ConvexHull(unique).volume)
+    except QhullError:
+        return 0.0
+
+
+def compactness(points: np.ndarray, radii: np.ndarray, reach: float | None = None) -> np.ndarray:
+    """Per-particle compactness; NaN for unbounded cells and open surface cells.
+
+    A cell with a vertex farther than ``radius + reach`` from its particle
+    (default reach: two mean diameters) opens onto empty space: a free-surface
+    particle whose cell would count the void above the mass.
+    """
+    dim = points.shape[1]
+    own = math.pi * radii**2 if dim == 2 else 4.0 / 3.0 * math.pi * radii**3
+    reach = 4.0 * float(np.mean(radii)) if reach is None else reach
+    out = np.full(len(radii), np.nan)
+    for i, cell in enumerate(power_cells(points, radii)):
+        if cell is not None:
+            if np.max(np.linalg.norm(cell - points[i], axis=1)) > radii[i] + reach:
+                continue
+            measure = cell_measure(cell)
+            if measure > 0:
+                out[i] = own[i] / measure
+    return out
+
+
+def basal_small(flow, height, radius, small) -> np.ndarray:
+    """Small beads with no large bead below them in their column."""
+    large = ~small
+    xl, hl, rl = flow[large], height[large], radius[large]
+    basal = np.zeros(len(radius), dtype=bool)
+    for i in np.nonzero(small)[0]:
+        column = np.abs(xl - flow[i]) < rl + radius[i]
+        basal[i] = not np.any(hl[column] < height[i])
+    return basal
+
+
+class Packing(Analysis):
+    """Compactness, basal-layer thickness h_layer and basal angular velocity per frame.
+
+    Parameters: ``flow_axis`` (x), ``normal_axis`` (y in 2-D dumps, z in 3-D),
+    ``threshold`` (radius splitting small from large; default automatic),
+    ``basal_compactness`` (C of eq. 4.1: a number, default 0.78, or
+    ``'measured'``), ``front_percentile``/``rear_percentile`` (99/1, for L).
+    """
+
+    name = "packing"
+
+    def __init__(self, flow_axis="x", normal_axis=None, threshold=None, basal_compactness=0.78,
+                 front_percentile=99.0, rear_percentile=1.0):
+        if flow_axis not in ("x", "y", "z"):
+            raise ValueError(f"flow_axis must be one of x, y, z, got {flow_axis!r}")
+        if normal_axis is not None and (normal_axis not in ("x", "y", "z") or normal_axis == flow_axis):
+            raise ValueError(f"normal_axis must be one of x, y, z and differ from flow_axis, got {normal_axis!r}")
+        if basal_compactness != "measured" and not (0 < float(basal_compactness) <= 1):
+            raise ValueError(f"basal_compactness must be in (0, 1] or 'measured', got {basal_compactness!r}")
+        if not 0.0 <= rear_percentile < front_percentile <= 100.0:
+            raise ValueError("need 0 <= rear_percentile < front_percentile <= 100")
+        super().__init__(flow_axis=flow_axis, normal_axis=normal_axis, threshold=threshold,
+                         basal_compactness=basal_compactness, front_percentile=front_percentile,
+                         rear_percentile=rear_percentile)
+
+    def _prepare(self):
+        self._frames = []
+
+    def _single_frame(self, frame):
+        dim = frame_dimension(frame)
+        normal = self.normal_axis or ("y" if dim == 2 else "z")
+        axes = [self.flow_axis, normal] if dim == 2 else ["x", "y", "z"]
+        points = np.column_stack([frame[a] for a in axes])
+        radius = frame["radius"]
+        c = compactness(points, radius)
+        bounded = np.isfinite(c)
+        own = math.pi * radius**2 if dim == 2 else 4.0 / 3.0 * math.pi * radius**3
+        mean = float(own[bounded].sum() / (own[bounded] / c[bounded]).sum()) if bounded.any() else math.nan
+        result = {"timestep": frame.timestep, "mean_compactness": mean,
+                  "bounded_cells": int(bounded.sum()), "compactness": c.tolist()}
+        threshold = self.threshold or (Segregation.split_threshold(radius)
+                                       if np.unique(radius).size > 1 else None)
+        if threshold is not None:
+            small = radius < threshold
+            flow, height = frame[self.flow_axis], frame[normal]
+            basal = basal_small(flow, height, radius, small)
+            front, rear = np.percentile(flow, [self.front_percentile, self.rear_percentile])
+            length = float(front - rear)
+            keep = basal & (flow >= rear) & (flow <= front)
+            if self.basal_compactness == "measured":
+                measured = c[keep & bounded]
+                cc = float(np.mean(measured)) if measured.size else math.nan
+            else:
+                cc = float(self.basal_compactness)
+            d = 2.0 * radius[keep]
+            result.update({
+                "threshold": threshold,
+                "basal_count": int(keep.sum()),
+                "deposit_length": length,
+                "basal_compactness": cc,
+                # eq. 4.1 (2-D); in 3-D the same sum spread over L is a per-width measure
+                "h_layer": float(math.pi * np.sum(d**2) / (4.0 * cc * length)) if length > 0 else math.nan,
+                "h_layer_over_ds": math.nan,
+                "basal_omega": None,
+            })
+            ds = 2.0 * radius[small].mean()
+            result["h_layer_over_ds"] = result["h_layer"] / ds
+            omega = [w for w in ("omegax", "omegay", "omegaz") if w in frame]
+            if omega and keep.any():
+                magnitude = np.sqrt(sum(frame[w][keep] ** 2 for w in omega))
+                result["basal_omega"] = float(magnitude.mean())
+        self._frames.append(result)
+
+    def _conclude(self):
+        last = dict(self._frames[-1])
+        last["series"] = [{k: f.get(k) for k in ("timestep", "mean_compactness", "h_layer", "basal_omega")}
+                          for f in self._frames]
+        return last
