@@ -5,6 +5,7 @@
     postprocess impact FORCEFILE... --normal NX NY NZ --json OUT [--columns A,B,C] [--dt DT]
     postprocess segregation DUMP... --json OUT [--csv OUT] [--plot OUT.png] [options]
     postprocess packing DUMP... --json OUT [--csv OUT] [options]
+    postprocess fronts DUMP... --json OUT [--csv OUT] [--plot OUT.png] [options]
 
 Exit codes: 0 success, 2 bad input (one line on stderr naming the file and
 the frame or line; no traceback). Outputs are written under a temporary name
@@ -101,7 +102,35 @@ def _parser():
     pack.add_argument("--basal-compactness", default="0.78",
                       help="C of eq. 4.1: a number or 'measured' (default 0.78, the study's)")
     _add_outputs(pack, plot=False)
+
+    fronts = sub.add_parser("fronts", help="front line, heads, wavelength, internal flow (study 000)")
+    fronts.add_argument("files", nargs="+", type=Path)
+    fronts.add_argument("--across-axis", default="x", choices=["x", "y", "z"])
+    fronts.add_argument("--along-axis", default="y", choices=["x", "y", "z"])
+    fronts.add_argument("--downstream", type=int, default=-1, choices=[-1, 1],
+                        help="flow direction along the along-axis (study 000: -1)")
+    fronts.add_argument("--bin-width", type=float, default=None)
+    fronts.add_argument("--prominence", type=float, default=None)
+    fronts.add_argument("--grid", type=int, nargs=2, default=[20, 20], metavar=("NX", "NY"))
+    _add_outputs(fronts)
     return parser
+
+
+def _fronts(args):
+    from postprocess.fronts import Fronts
+    from postprocess.plots import deposit_map
+
+    analysis = Fronts(across_axis=args.across_axis, along_axis=args.along_axis,
+                      downstream=args.downstream, bin_width=args.bin_width,
+                      prominence=args.prominence, grid=args.grid)
+    frames = _Frames(args.files)
+    _guarded(frames, lambda: analysis.run(frames))
+    r = analysis.results
+    _write(args, r, ["timestep", "front_mean", "head_count", "wavelength"],
+           [(f["timestep"], f["front_mean"], f["head_count"], f["wavelength"]) for f in r["series"]],
+           lambda path: deposit_map(frames.last, args.across_axis, args.along_axis, path))
+    wavelength = f"{r['wavelength']:.6g}" if r["wavelength"] is not None else "none"
+    print(f"heads = {r['head_count']}, wavelength = {wavelength}")
 
 
 def _packing(args):
@@ -220,7 +249,7 @@ def _write(args, results, header, rows, plot):
 
 
 COMMANDS = {"info": _info, "runout": _runout, "impact": _impact, "segregation": _segregation,
-            "packing": _packing}
+            "packing": _packing, "fronts": _fronts}
 
 
 def main(argv=None) -> int:

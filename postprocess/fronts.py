@@ -1,0 +1,168 @@
+"""Fronts of a 2-D slope avalanche: front line, heads, wavelength, internal flow (study 000).
+
+Study 000, model I: particles move on the slope plane with gravity along -y
+(``F_g = -e_y V g (rho_p - rho_f)``), so by default the flow runs toward -y
+and the front line is the most advanced particle edge in each strip across x.
+
+* Front line s(x): in bins of width ``bin_width`` (default one mean diameter)
+  along the cross-slope axis, the largest downstream coordinate (particle
+  centre plus radius), measured from the mean front.
+* Heads: peaks of s(x) whose topographic prominence is at least
+  ``prominence`` (default one mean diameter). Width: the distance between the
+  lowest points of the line towards the neighbouring heads; thickness: the
+  peak's height above the higher of those two troughs;
+  particles: those between the troughs that lie ahead of that trough level.
+  The study reports head width growing linearly with its particle count.
+* Dominant wavelength of s(x): the peak of its Hann-windowed power spectrum,
+  refined by a parabola through the peak and its neighbours.
+* Velocity field in the frame moving with the avalanche (its mean velocity
+  subtracted) on a ``grid`` of cells, and its vorticity dv_y/dx - dv_x/dy
+  (central differences; empty cells are NaN).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy.signal import find_peaks
+
+from postprocess.analysis import Analysis
+
+
+def front_line(across, along, radius, bin_width):
+    """Bin centres across the slope and the most advanced edge in each bin (NaN where empty)."""
+    lo, hi = across.min(), across.max()
+    nbins = max(int(np.ceil((hi - lo) / bin_width)), 1)
+    index = np.minimum(((across - lo) / bin_width).astype(int), nbins - 1)
+    front = np.full(nbins, -np.inf)
+    np.maximum.at(front, index, along + radius)
+    front[np.isinf(front)] = np.nan
+    return lo + (np.arange(nbins) + 0.5) * bin_width, front
+
+
+def dominant_wavelength(positions, values):
+    """Wavelength of the strongest Fourier mode of a uniformly sampled line."""
+    good = np.isfinite(values)
+    if good.sum() < 8:
+        raise ValueError("the front line has fewer than 8 occupied bins: no wavelength")
+    v = np.interp(positions, positions[good], values[good])
+    v = (v - v.mean()) * np.hanning(len(v))
+    power = np.abs(np.fft.rfft(v)) ** 2
+    k = int(np.argmax(power[1:])) + 1
+    if 1 <= k < len(power) - 1 and min(power[k - 1], power[k + 1]) > 0:
+        a, b, c = np.log(power[k - 1]), np.log(power[k]), np.log(power[k + 1])
+        denominator = a - 2 * b + c
+        shift = 0.5 * (a - c) / denominator if denominator != 0 else 0.0
+    else:
+        shift = 0.0
+    spacing = positions[1] - positions[0]
+    return len(v) * spacing / (k + shift)
+
+
+def find_heads(positions, front, prominence):
+    """Heads of a front line: peaks of topographic prominence >= ``prominence``.
+
+    A head spans from the lowest point of the line between it and the
+    previous head (or the edge) to the lowest point before the next one; its
+    thickness is its height above the higher of those two troughs.
+    """
+    good = np.isfinite(front)
+    s = np.interp(positions, positions[good], front[good])
+    peaks, _ = find_peaks(s, prominence=prominence)
+    limits = np.r_[0, peaks, len(s) - 1]
+    heads = []
+    for k, p in enumerate(peaks):
+        left = limits[k] + int(np.argmin(s[limits[k]:p + 1]))
+        right = p + int(np.argmin(s[p:limits[k + 2] + 1]))
+        base = max(s[left], s[right])
+        heads.append({"position": float(positions[p]), "peak": float(s[p]),
+                      "left": float(positions[left]), "right": float(positions[right]),
+                      "width": float(positions[right] - positions[left]),
+                      "thickness": float(s[p] - base), "base": float(base)})
+    return heads
+
+
+def velocity_field(across, along, v_across, v_along, grid):
+    """Mean velocity per grid cell in the frame of the mean velocity, and its vorticity."""
+    nx, ny = grid
+    ex = np.linspace(across.min(), across.max() + 1e-12, nx + 1)
+    ey = np.linspace(along.min(), along.max() + 1e-12, ny + 1)
+    ix = np.clip(np.digitize(across, ex) - 1, 0, nx - 1)
+    iy = np.clip(np.digitize(along, ey) - 1, 0, ny - 1)
+    u0, w0 = v_across.mean(), v_along.mean()
+    count = np.zeros((ny, nx))
+    u = np.zeros((ny, nx))
+    w = np.zeros((ny, nx))
+    np.add.at(count, (iy, ix), 1)
+    np.add.at(u, (iy, ix), v_across - u0)
+    np.add.at(w, (iy, ix), v_along - w0)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        u, w = u / count, w / count
+    u[count == 0] = np.nan
+    w[count == 0] = np.nan
+    dx, dy = ex[1] - ex[0], ey[1] - ey[0]
+    vorticity = np.gradient(w, dx, axis=1) - np.gradient(u, dy, axis=0)
+    return {"x_edges": ex.tolist(), "y_edges": ey.tolist(), "count": count.tolist(),
+            "u": u.tolist(), "v": w.tolist(), "vorticity": vorticity.tolist(),
+            "frame_velocity": [float(u0), float(w0)]}
+
+
+class Fronts(Analysis):
+    """Front line, heads, wavelength and internal flow of each frame of a 2-D slope run.
+
+    Parameters: ``across_axis`` (x), ``along_axis`` (y), ``downstream`` (-1:
+    the flow runs toward -y as in study 000; +1 toward +y), ``bin_width`` and
+    ``prominence`` (default one mean diameter), ``grid`` ((nx, ny) cells of
+    the velocity field, default (20, 20)).
+    """
+
+    name = "fronts"
+
+    def __init__(self, across_axis="x", along_axis="y", downstream=-1, bin_width=None,
+                 prominence=None, grid=(20, 20)):
+        if across_axis not in ("x", "y", "z") or along_axis not in ("x", "y", "z") or across_axis == along_axis:
+            raise ValueError(f"across_axis and along_axis must be two different axes of x, y, z, "
+                             f"got {across_axis!r}, {along_axis!r}")
+        if downstream not in (-1, 1):
+            raise ValueError(f"downstream must be -1 or 1, got {downstream!r}")
+        if len(grid) != 2 or min(grid) < 2:
+            raise ValueError(f"grid must be two cell counts >= 2, got {grid!r}")
+        for name, value in (("bin_width", bin_width), ("prominence", prominence)):
+            if value is not None and value <= 0:
+                raise ValueError(f"{name} must be > 0, got {value}")
+        super().__init__(across_axis=across_axis, along_axis=along_axis, downstream=downstream,
+                         bin_width=bin_width, prominence=prominence, grid=tuple(grid))
+
+    def _prepare(self):
+        self._frames = []
+
+    def _single_frame(self, frame):
+        across = frame[self.across_axis]
+        along = self.downstream * frame[self.along_axis]
+        radius = frame["radius"] if "radius" in frame else np.zeros(frame.natoms)
+        diameter = 2 * radius.mean() if radius.any() else 1.0
+        positions, front = front_line(across, along, radius, self.bin_width or diameter)
+        mean_front = float(np.nanmean(front))
+        line = front - mean_front
+        heads = find_heads(positions, line, self.prominence or diameter)
+        for head in heads:    # particles of the head: between its troughs, ahead of its base
+            inside = (across >= head["left"]) & (across <= head["right"]) \
+                & (along + radius - mean_front >= head["base"])
+            head["particles"] = int(inside.sum())
+        result = {"timestep": frame.timestep, "front_mean": self.downstream * mean_front,
+                  "positions": positions.tolist(), "front": line.tolist(), "heads": heads,
+                  "head_count": len(heads)}
+        try:
+            result["wavelength"] = float(dominant_wavelength(positions, line))
+        except ValueError:
+            result["wavelength"] = None
+        velocities = [f"v{self.across_axis}", f"v{self.along_axis}"]
+        if all(v in frame for v in velocities):
+            result["velocity_field"] = velocity_field(across, along, frame[velocities[0]],
+                                                      self.downstream * frame[velocities[1]], self.grid)
+        self._frames.append(result)
+
+    def _conclude(self):
+        last = dict(self._frames[-1])
+        last["series"] = [{k: f[k] for k in ("timestep", "front_mean", "head_count", "wavelength")}
+                          for f in self._frames]
+        return last

@@ -1,0 +1,90 @@
+"""postprocess.fronts on synthetic avalanches with known fronts and flows."""
+
+import math
+
+import numpy as np
+import pytest
+
+from postprocess.dump import Frame
+from postprocess.fronts import Fronts, dominant_wavelength, front_line
+
+
+def frame(**cols):
+    return Frame(timestep=0, box=np.zeros((3, 2)), columns={k: np.asarray(v, float) for k, v in cols.items()})
+
+
+def wavy_avalanche(wavelength=10.0, width=75.0, amplitude=3.0, r=0.25):
+    """Particles filling y >= -(20 + A sin(2 pi x / lambda)): the front runs toward -y."""
+    xs, ys = [], []
+    for x in np.arange(r, width, 2 * r):
+        tip = -(amplitude * math.sin(2 * math.pi * x / wavelength))
+        for y in np.arange(tip + r, 20.0, 2 * r):
+            xs.append(x)
+            ys.append(y)
+    n = len(xs)
+    return frame(x=xs, y=ys, z=np.zeros(n), radius=np.full(n, r))
+
+
+def test_sinusoidal_front_gives_its_wavelength_within_2_percent():
+    res = Fronts().run([wavy_avalanche(wavelength=10.0, width=75.0)]).results
+    assert res.wavelength == pytest.approx(10.0, rel=0.02)
+
+
+def test_heads_of_a_sinusoidal_front():
+    res = Fronts().run([wavy_avalanche(wavelength=10.0, width=75.0)]).results
+    # the front leads most where A sin(2 pi x / 10) peaks: x = 2.5, 12.5, ..., 72.5
+    assert res.head_count == 8
+    np.testing.assert_allclose([h["position"] for h in res.heads], np.arange(2.5, 75, 10), atol=0.5)
+    widths = [h["width"] for h in res.heads[1:-1]]
+    np.testing.assert_allclose(widths, 10.0, atol=1.0)
+    np.testing.assert_allclose([h["thickness"] for h in res.heads[1:-1]], 6.0, atol=0.6)
+    assert all(h["particles"] > 0 for h in res.heads)
+
+
+def test_wavelength_of_a_sampled_sine_with_fractional_periods():
+    x = np.linspace(0, 93.0, 400)
+    assert dominant_wavelength(x, np.sin(2 * np.pi * x / 12.0)) == pytest.approx(12.0, rel=0.02)
+
+
+def test_front_line_takes_the_leading_edge():
+    positions, front = front_line(np.array([0.1, 0.2, 1.5]), np.array([1.0, 3.0, 2.0]),
+                                  np.array([0.5, 0.5, 0.5]), 1.0)
+    np.testing.assert_allclose(positions, [0.6, 1.6])
+    np.testing.assert_allclose(front, [3.5, 2.5])
+
+
+def test_vorticity_of_solid_body_rotation_in_the_moving_frame():
+    rng = np.random.default_rng(3)
+    n = 20000
+    x, y = rng.uniform(-10, 10, n), rng.uniform(-10, 10, n)
+    omega, drift = 0.7, (0.4, -2.0)
+    vx, vy = drift[0] - omega * y, drift[1] + omega * x
+    f = frame(x=x, y=y, z=np.zeros(n), vx=vx, vy=vy, radius=np.full(n, 0.05))
+    res = Fronts(downstream=1, grid=(10, 10)).run([f]).results
+    field = res.velocity_field
+    vort = np.array(field["vorticity"])
+    assert np.nanmean(vort[2:-2, 2:-2]) == pytest.approx(2 * omega, rel=0.02)
+    np.testing.assert_allclose(field["frame_velocity"], drift, atol=0.05)
+
+
+def test_fronts_refuse_bad_parameters():
+    with pytest.raises(ValueError, match="downstream must be -1 or 1, got 0"):
+        Fronts(downstream=0)
+    with pytest.raises(ValueError, match="two different axes"):
+        Fronts(across_axis="x", along_axis="x")
+
+
+def test_fronts_cli(tmp_path):
+    import json
+
+    from postprocess.cli import main
+
+    f = wavy_avalanche(wavelength=10.0, width=75.0)
+    rows = "\n".join(f"{k + 1} 1 {x} {y} 0 {r}" for k, (x, y, r) in enumerate(zip(f["x"], f["y"], f["radius"])))
+    path = tmp_path / "front.txt"
+    path.write_text(f"ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n{f.natoms}\nITEM: BOX BOUNDS pp pp pp\n"
+                    f"0 75\n-5 20\n-1 1\nITEM: ATOMS id type x y z radius\n{rows}\n")
+    out = tmp_path / "f.json"
+    assert main(["fronts", str(path), "--json", str(out), "--plot", str(tmp_path / "f.png")]) == 0
+    res = json.loads(out.read_text())
+    assert res["head_count"] == 8 and res["wavelength"] == pytest.approx(10.0, rel=0.02)
