@@ -53,7 +53,8 @@ def lorenz_curves(results: dict, path) -> None:
 
 
 def deposit_map(frame, flow_axis: str, vertical_axis: str, path) -> None:
-    speed = np.sqrt(sum(frame[c] ** 2 for c in ("vx", "vy", "vz") if c in frame))
+    speed = np.sqrt(sum((frame[c] ** 2 for c in ("vx", "vy", "vz") if c in frame),
+                        np.zeros(frame.natoms)))
     bands = speed_bands(speed)
     fig, ax = plt.subplots(figsize=(8, 3))
     ax.scatter(frame[flow_axis], frame[vertical_axis], s=2,
