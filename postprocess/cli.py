@@ -6,6 +6,7 @@
     postprocess segregation DUMP... --json OUT [--csv OUT] [--plot OUT.png] [options]
     postprocess packing DUMP... --json OUT [--csv OUT] [options]
     postprocess fronts DUMP... --json OUT [--csv OUT] [--plot OUT.png] [options]
+    postprocess avalanches DUMP... --json OUT [--csv OUT] [--omega W --centre CX CY --drum-radius R]
 
 Exit codes: 0 success, 2 bad input (one line on stderr naming the file and
 the frame or line; no traceback). Outputs are written under a temporary name
@@ -113,7 +114,31 @@ def _parser():
     fronts.add_argument("--prominence", type=float, default=None)
     fronts.add_argument("--grid", type=int, nargs=2, default=[20, 20], metavar=("NX", "NY"))
     _add_outputs(fronts)
+
+    aval = sub.add_parser("avalanches", help="drum avalanches, surface angle, repose (study 002)")
+    aval.add_argument("files", nargs="+", type=Path)
+    aval.add_argument("--centre", type=float, nargs=2, default=[0.0, 0.0], metavar=("CX", "CY"))
+    aval.add_argument("--omega", type=float, default=0.0, help="drum angular velocity [rad/s]")
+    aval.add_argument("--drum-radius", type=float, default=None)
+    aval.add_argument("--vthresh", type=float, default=0.05)
+    _add_outputs(aval, plot=False)
     return parser
+
+
+def _avalanches(args):
+    from postprocess.avalanches import Avalanches
+
+    analysis = Avalanches(centre=args.centre, omega=args.omega, drum_radius=args.drum_radius,
+                          vthresh=args.vthresh)
+    frames = _Frames(args.files)
+    _guarded(frames, lambda: analysis.run(frames))
+    r = analysis.results
+    keys = ["timestep", "mobile", "n_over_nmax", "com_height", "speed", "density", "surface_angle"]
+    _write(args, r, keys, [[f[k] for k in keys] for f in r["frames"]], None)
+    if r.get("angle_of_repose") is not None:
+        print(f"angle_of_repose = {r['angle_of_repose']:.4g}, "
+              f"angle_of_marginal_stability = {r['angle_of_marginal_stability']:.4g}")
+    print(f"frames = {len(r['frames'])}, n_max = {r['n_max']}")
 
 
 def _fronts(args):
@@ -249,7 +274,7 @@ def _write(args, results, header, rows, plot):
 
 
 COMMANDS = {"info": _info, "runout": _runout, "impact": _impact, "segregation": _segregation,
-            "packing": _packing, "fronts": _fronts}
+            "packing": _packing, "fronts": _fronts, "avalanches": _avalanches}
 
 
 def main(argv=None) -> int:
