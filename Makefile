@@ -36,6 +36,7 @@ demo: setup
 
 bench: setup
 	$(VPY) bench/bench_rotation_retard.py
+	$(VPY) bench/bench_dump_reader.py
 
 clean:
 	$(MAKE) -C lammps_plugins clean

@@ -80,6 +80,8 @@ def _parser():
     runout.add_argument("--dt", type=float, default=1.0, help="time per timestep (frames without time)")
     runout.add_argument("--density", type=float, default=1.0)
     runout.add_argument("--stop-ratio", type=float, default=1e-4)
+    runout.add_argument("--frames", type=int, nargs=2, default=[0, -1], metavar=("FIRST", "LAST"),
+                        help="frame indices compared for H_cm and L_cm (default 0 -1)")
     _add_outputs(runout)
 
     impact = sub.add_parser("impact", help="normal and shear impact force (study 001, eq. 4)")
@@ -208,7 +210,7 @@ def _runout(args):
 
     analysis = Runout(flow_axis=args.flow_axis, vertical_axis=args.vertical_axis, g=args.g,
                       base_level=args.base_level, dt=args.dt, density=args.density,
-                      stop_ratio=args.stop_ratio)
+                      stop_ratio=args.stop_ratio, frames=args.frames)
     frames = _Frames(args.files)
     _guarded(frames, lambda: analysis.run(frames))
     r = analysis.results

@@ -64,3 +64,23 @@ def deposit_map(frame, flow_axis: str, vertical_axis: str, path) -> None:
     ax.set_ylabel(vertical_axis)
     save_figure(fig, path)
     plt.close(fig)
+
+
+def mu_against(values, mus, parameter: str, path, groups=None) -> None:
+    """Global friction mu = H_cm/L_cm against a swept parameter (study 003, Figs. 11-12).
+
+    ``groups`` optionally labels each point (e.g. the size ratio), one line per label.
+    """
+    values, mus = np.asarray(values, float), np.asarray(mus, float)
+    labels = np.asarray(groups) if groups is not None else np.full(len(values), "")
+    fig, ax = plt.subplots(figsize=(6, 4))
+    for label in dict.fromkeys(labels.tolist()):
+        pick = labels == label
+        order = np.argsort(values[pick])
+        ax.plot(values[pick][order], mus[pick][order], "o-", label=str(label) if label != "" else None)
+    ax.set_xlabel(parameter)
+    ax.set_ylabel("mu = H_cm / L_cm")
+    if groups is not None:
+        ax.legend()
+    save_figure(fig, path)
+    plt.close(fig)

@@ -92,6 +92,9 @@ class Runout(Analysis):
 
     def _conclude(self):
         rows = np.array(self._rows)
+        for index in self.frames:
+            if not -len(rows) <= index < len(rows):
+                raise ValueError(f"frame index {index} is out of range for {len(rows)} frames")
         first, last = rows[self.frames[0]], rows[self.frames[1]]
         h_cm = abs(last[2] - first[2])
         l_cm = abs(last[1] - first[1])

@@ -8,3 +8,11 @@ def test_speed_bands_are_the_studies_five_bands():
     speeds = np.array([0.0, 0.1, 0.25, 0.26, 0.5, 0.6, 0.75, 0.9, 1.0])
     np.testing.assert_array_equal(speed_bands(speeds), [0, 1, 1, 2, 2, 3, 3, 4, 4])
     np.testing.assert_array_equal(speed_bands(np.zeros(3)), [0, 0, 0])
+
+
+def test_mu_against_a_swept_parameter_writes_a_png(tmp_path):
+    from postprocess.plots import mu_against
+
+    mu_against([0.1, 0.25, 0.5, 0.1, 0.25], [0.5, 0.4, 0.45, 0.52, 0.47], "v_s", tmp_path / "mu.png",
+               groups=["8.33", "8.33", "8.33", "2", "2"])
+    assert (tmp_path / "mu.png").read_bytes()[:4] == b"\x89PNG"

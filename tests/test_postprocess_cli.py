@@ -169,3 +169,9 @@ def test_packing_cli_refuses_a_word_for_compactness(tmp_path, capsys):
     assert main(["packing", str(path), "--basal-compactness", "dense", "--json", str(tmp_path / "o.json")]) == 2
     assert "--basal-compactness must be a number or 'measured', got 'dense'" in capsys.readouterr().err
     assert not (tmp_path / "o.json").exists()
+
+
+def test_runout_frames_out_of_range(runout_dump, tmp_path, capsys):
+    assert main(["runout", str(runout_dump), "--frames", "0", "5", "--json", str(tmp_path / "o.json")]) == 2
+    assert "frame index 5 is out of range for 2 frames" in capsys.readouterr().err
+    assert not (tmp_path / "o.json").exists()
