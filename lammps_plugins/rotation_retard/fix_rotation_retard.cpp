@@ -230,6 +230,7 @@ void FixRotationRetard::accumulate_pair_contacts()
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
   const bool any_speeds = speeds_used;
+  double *flat = nmax_sums ? &sums[0][0] : nullptr;    // contiguous rows: no pointer chase per j
 
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
@@ -247,7 +248,7 @@ void FixRotationRetard::accumulate_pair_contacts()
 
       const bool to_j = newton_pair || j < nlocal;
       count_i += 1.0;
-      if (to_j) sums[j][COUNT] += 1.0;
+      if (to_j) flat[NSUMS * j + COUNT] += 1.0;
       if (!i_reads && !(any_speeds && speed_flag[j] != 0.0)) continue;
 
       const double vrx = v[i][0] - v[j][0], vry = v[i][1] - v[j][1], vrz = v[i][2] - v[j][2];
@@ -267,8 +268,8 @@ void FixRotationRetard::accumulate_pair_contacts()
       vrel_i += vrel;
       vshear_i += vshear;
       if (to_j) {
-        sums[j][VREL] += vrel;
-        sums[j][VSHEAR] += vshear;
+        flat[NSUMS * j + VREL] += vrel;
+        flat[NSUMS * j + VSHEAR] += vshear;
       }
     }
     sums[i][COUNT] += count_i;
