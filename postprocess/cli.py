@@ -3,6 +3,7 @@
     postprocess info FILE
     postprocess runout DUMP... --json OUT [--csv OUT] [--plot OUT.png] [options]
     postprocess impact FORCEFILE... --normal NX NY NZ --json OUT [--columns A,B,C] [--dt DT]
+    postprocess impact DUMP... --dump --columns A,B,C --normal NX NY NZ --json OUT [--dt DT]
     postprocess segregation DUMP... --json OUT [--csv OUT] [--plot OUT.png] [options]
     postprocess packing DUMP... --json OUT [--csv OUT] [options]
     postprocess fronts DUMP... --json OUT [--csv OUT] [--plot OUT.png] [options]
@@ -89,6 +90,8 @@ def _parser():
     impact.add_argument("--normal", nargs=3, type=float, required=True, metavar=("NX", "NY", "NZ"))
     impact.add_argument("--columns", default=None, help="three force columns, comma-separated")
     impact.add_argument("--dt", type=float, default=None, help="time per TimeStep")
+    impact.add_argument("--dump", action="store_true",
+                        help="the files are dumps: sum the per-atom --columns in each frame")
     _add_outputs(impact)
 
     seg = sub.add_parser("segregation", help="Lorenz curves and Gini coefficients (study 003)")
@@ -226,7 +229,14 @@ def _impact(args):
 
     columns = [c.strip() for c in args.columns.split(",")] if args.columns else None
     analysis = Impact(normal=args.normal, columns=columns, dt=args.dt)
-    analysis.run(read_force_file(p) for p in args.files)
+    if args.dump:
+        from postprocess.forcefile import force_table_from_dump
+
+        if not columns:
+            raise UsageError("postprocess impact: --dump needs --columns naming three per-atom columns")
+        analysis.run(force_table_from_dump(p, columns) for p in args.files)
+    else:
+        analysis.run(read_force_file(p) for p in args.files)
     r = analysis.results
     rows = [(name, t, fn, fs) for name, o in r["obstacles"].items()
             for t, fn, fs in zip(o["time"], o["normal"], o["shear"])]

@@ -175,3 +175,18 @@ def test_runout_frames_out_of_range(runout_dump, tmp_path, capsys):
     assert main(["runout", str(runout_dump), "--frames", "0", "5", "--json", str(tmp_path / "o.json")]) == 2
     assert "frame index 5 is out of range for 2 frames" in capsys.readouterr().err
     assert not (tmp_path / "o.json").exists()
+
+
+def test_impact_from_per_atom_contact_columns_of_a_dump(tmp_path):
+    frames = []
+    for step, f in ((0, 0.0), (10, 2.0), (20, 1.0)):
+        frames.append((step, [(1, 1, 0, 0, 0, -f, 0.5 * f, 0), (2, 1, 1, 0, 0, -f, 0, 0)]))
+    path = tmp_path / "wall.txt"
+    path.write_text(dump_text(frames, columns="id type x y z f_w[2] f_w[3] f_w[4]"))
+    out = tmp_path / "i.json"
+    assert main(["impact", str(path), "--dump", "--columns", "f_w[2],f_w[3],f_w[4]",
+                 "--normal", "-1", "0", "0", "--dt", "0.1", "--json", str(out)]) == 0
+    wall = json.loads(out.read_text())["obstacles"]["wall"]
+    assert wall["peak_normal"] == 4.0 and wall["peak_shear"] == 1.0
+    assert wall["time_of_peak"] == pytest.approx(1.0)
+    assert wall["impulse_normal"] == pytest.approx(0.5 * 1 * 4 + 0.5 * 1 * 6)
