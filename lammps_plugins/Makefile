@@ -10,7 +10,7 @@ VERSION := $(shell sed -n 's/^version = "\(.*\)"/\1/p' ../pyproject.toml)
 CXXFLAGS := -std=c++17 -O2 -fPIC -DLAMMPS_SMALLBIG -Wall -Wextra -Wno-unused-parameter \
             -I$(LMPINC) -I$(VENV)/include -I$(BUILD)
 
-PLUGINS := $(BUILD)/rotationretardplugin.so
+PLUGINS := $(BUILD)/rotationretardplugin.so $(BUILD)/rotnepragerplugin.so
 
 all: $(PLUGINS)
 
@@ -24,6 +24,17 @@ $(BUILD)/lammps_version.h: $(PURELIB)/lammps/liblammps.so
 ROTATION_RETARD_SRC := rotation_retard/fix_rotation_retard.cpp rotation_retard/rotation_retard_plugin.cpp
 $(BUILD)/rotationretardplugin.so: $(ROTATION_RETARD_SRC) rotation_retard/*.h plugin_api.h $(BUILD)/lammps_version.h
 	$(CXX) $(CXXFLAGS) -shared -o $@.tmp $(ROTATION_RETARD_SRC) && mv $@.tmp $@
+
+ROTNE_PRAGER_SRC := rotne_prager/fix_rotne_prager.cpp rotne_prager/rotne_prager_plugin.cpp
+$(BUILD)/rotnepragerplugin.so: $(ROTNE_PRAGER_SRC) rotne_prager/*.h plugin_api.h $(BUILD)/lammps_version.h
+	$(CXX) $(CXXFLAGS) -O3 -march=native -fno-math-errno -fopenmp-simd -shared -o $@.tmp $(ROTNE_PRAGER_SRC) && mv $@.tmp $@
+
+# The RPY kernels as a plain shared library, for tests against pygrpy (ctypes).
+$(BUILD)/librpykernel.so: rotne_prager/rpy_capi.cpp rotne_prager/*.h
+	@mkdir -p $(BUILD)
+	g++ -std=c++17 -O3 -march=native -fno-math-errno -fopenmp-simd -fPIC -shared -Wall -Wextra -o $@.tmp $< && mv $@.tmp $@
+
+all: $(BUILD)/librpykernel.so
 
 # Stand-alone test of the retarding law (no LAMMPS).
 $(BUILD)/test_retard_law: rotation_retard/test_retard_law.cpp rotation_retard/retard_law.h

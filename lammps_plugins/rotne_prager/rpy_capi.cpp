@@ -1,0 +1,44 @@
+// C entry points to the RPY kernels for tests and benchmarks (ctypes), so
+// the exact products the fix uses can be compared with pygrpy and numpy.
+
+#include "rpy_kernel.h"
+#include "rpy_tree.h"
+
+extern "C" {
+
+// v = M f for all n particles. method: 0 direct, 1 tree (theta), 2 cutoff (rc, wall only).
+void rpy_product(int n, const double *x, const double *a, const double *f, double mu, int wall,
+                 double wall_z, int method, double parameter, double *v)
+{
+  RPY::System s;
+  s.n = n;
+  s.x = x;
+  s.a = a;
+  s.f = f;
+  s.mu = mu;
+  s.wall = wall != 0;
+  s.wall_z = wall_z;
+  s.cutoff = method == 2 ? parameter : 0.0;
+  if (method == 1) {
+    RPY::Tree tree(s, parameter);
+    tree.product_rows(0, n, v);
+  } else {
+    RPY::product_rows(s, 0, n, v);
+  }
+}
+
+// the 3x3 block M_ij (i == j: self block), row-major into out[9]
+void rpy_block(int n, const double *x, const double *a, double mu, int wall, double wall_z, int i,
+               int j, double *out)
+{
+  RPY::System s;
+  s.n = n;
+  s.x = x;
+  s.a = a;
+  s.mu = mu;
+  s.wall = wall != 0;
+  s.wall_z = wall_z;
+  const RPY::Block b = i == j ? RPY::self_block(s, i) : RPY::pair_block(s, i, j);
+  for (int k = 0; k < 9; k++) out[k] = b.m[k];
+}
+}
