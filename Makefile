@@ -37,6 +37,7 @@ demo: setup
 bench: setup
 	$(VPY) bench/bench_rotation_retard.py
 	$(VPY) bench/bench_dump_reader.py
+	$(VPY) bench/bench_rotne_prager.py
 
 clean:
 	$(MAKE) -C lammps_plugins clean

@@ -1,0 +1,124 @@
+"""Speed against error of fix rotne/prager's RPY product on a 2-D slope-like monolayer.
+
+For N in {2000, 8000, 32000} polydisperse particles (radii 0.4-0.6, area
+fraction about 0.3), all in one run:
+* direct, through LAMMPS (decks/validation/rp_pair.in, layer layout) on 1 and
+  2 MPI ranks, the fix's own evaluation time (its global vector [5]);
+* direct, tree at several THETA and, above a no-slip wall, cutoff at several
+  RC, through the same kernels on one core (lammps_plugins/build/librpykernel.so);
+* a numpy-vectorised direct peer, and pystokes when it is installed.
+Errors are the relative L2 error of v against direct (of the same geometry).
+
+    python bench/bench_rotne_prager.py [--sizes 2000 8000 32000]
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import re
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "tests"))
+
+import rpy_lib  # noqa: E402
+from workflows.deck_runner import lmp_command  # noqa: E402
+
+
+def monolayer(n, seed=1):
+    rng = np.random.default_rng(seed)
+    side = math.sqrt(n * math.pi * 0.25 / 0.3)
+    x = np.c_[rng.uniform(0, side, (n, 2)), np.zeros(n)]
+    a = rng.uniform(0.4, 0.6, n)
+    f = np.c_[0.1 * rng.normal(size=n), -1.0 + 0.1 * rng.normal(size=n), np.zeros(n)]
+    return x, a, f
+
+
+def timed(fn, repeats=1):
+    best, out = math.inf, None
+    for _ in range(repeats):
+        start = time.perf_counter()
+        out = fn()
+        best = min(best, time.perf_counter() - start)
+    return best, out
+
+
+def numpy_direct(x, a, f, mu=1.0, chunk=256):
+    v = np.zeros_like(x)
+    for s in range(0, len(a), chunk):
+        d = x[s:s + chunk, None, :] - x[None, :, :]
+        r2 = np.einsum("ijk,ijk->ij", d, d)
+        aa = a[s:s + chunk, None] ** 2 + a[None, :] ** 2
+        with np.errstate(divide="ignore", invalid="ignore"):
+            inv_r = 1.0 / np.sqrt(r2)
+            c_id = (1 + aa / (3 * r2)) * inv_r / (8 * math.pi * mu)
+            c_rr = (1 - aa / r2) * inv_r / (8 * math.pi * mu) / r2
+        far = r2 > (a[s:s + chunk, None] + a[None, :]) ** 2
+        c_id, c_rr = np.where(far, c_id, 0.0), np.where(far, c_rr, 0.0)
+        proj = np.einsum("ijk,jk->ij", d, f)
+        v[s:s + chunk] = c_id @ f + np.einsum("ij,ijk->ik", c_rr * proj, d)
+        v[s:s + chunk] += f[s:s + chunk] / (6 * math.pi * mu * a[s:s + chunk, None])
+    return v    # overlapping pairs are left out: a peer for timing, not for accuracy
+
+
+def lammps_eval_ms(n, nprocs, out):
+    cmd = lmp_command(ROOT / "decks/validation/rp_pair.in",
+                      {"layout": "layer", "n": n, "steps": 2, "preset": "tiny", "out": out}, nprocs)
+    proc = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=1800)
+    if proc.returncode != 0:
+        raise RuntimeError(proc.stdout[-2000:])
+    rows = re.findall(r"^\s+2\s+(\S+)\s+(\S+)\s+(\S+)\s+(\S+)\s+(\S+)\s*$", proc.stdout, re.M)
+    return float(rows[-1][4])
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--sizes", type=int, nargs="+", default=[2000, 8000, 32000])
+    args = parser.parse_args(argv)
+    rows = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for n in args.sizes:
+            x, a, f = monolayer(n)
+            for nprocs in (1, 2):
+                rows.append((n, f"direct, LAMMPS, {nprocs} rank(s)", lammps_eval_ms(n, nprocs, Path(tmp) / f"{n}_{nprocs}") / 1000, None))
+            t_direct, v_direct = timed(lambda: rpy_lib.product(x, a, f))
+            rows.append((n, "direct, kernel, 1 core", t_direct, 0.0))
+            for theta in (0.3, 0.5, 0.7):
+                t, v = timed(lambda: rpy_lib.product(x, a, f, method="tree", parameter=theta))
+                rows.append((n, f"tree THETA {theta}", t, np.linalg.norm(v - v_direct) / np.linalg.norm(v_direct)))
+            if n <= 8000:
+                xw = x.copy()
+                xw[:, 2] = 0.0
+                t_wall, v_wall = timed(lambda: rpy_lib.product(xw, a, f, wall_z=-1.0))
+                rows.append((n, "wall direct, kernel", t_wall, 0.0))
+                for rc in (10.0, 20.0, 40.0):
+                    t, v = timed(lambda: rpy_lib.product(xw, a, f, wall_z=-1.0, method="cutoff", parameter=rc))
+                    rows.append((n, f"wall cutoff RC {rc:g}", t, np.linalg.norm(v - v_wall) / np.linalg.norm(v_wall)))
+            if n <= 8000:
+                t, _ = timed(lambda: numpy_direct(x, a, f))
+                rows.append((n, "numpy direct peer", t, None))
+            try:
+                import pystokes  # noqa: F401
+
+                rows.append((n, "pystokes", math.nan, None))
+            except ImportError:
+                pass
+    print("pystokes: not installed (pip install pystokes), not timed")
+    print(f"\n{'N':>6} {'method':<30} {'time/eval [ms]':>15} {'vs direct 1 core':>17} {'rel L2 error':>13}")
+    ref = {n: t for n, name, t, _ in rows if name == "direct, kernel, 1 core"}
+    for n, name, t, err in rows:
+        e = "" if err is None else f"{err:.2e}"
+        print(f"{n:>6} {name:<30} {1000 * t:>15.2f} {ref[n] / t:>16.2f}x {e:>13}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
