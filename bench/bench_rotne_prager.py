@@ -91,6 +91,8 @@ def main(argv=None) -> int:
                 rows.append((n, f"direct, LAMMPS, {nprocs} rank(s)", lammps_eval_ms(n, nprocs, Path(tmp) / f"{n}_{nprocs}") / 1000, None))
             t_direct, v_direct = timed(lambda: rpy_lib.product(x, a, f))
             rows.append((n, "direct, kernel, 1 core", t_direct, 0.0))
+            t, v = timed(lambda: rpy_lib.product(x, a, f, method="rows"))
+            rows.append((n, "direct by rows (no symmetry)", t, np.linalg.norm(v - v_direct) / np.linalg.norm(v_direct)))
             for theta in (0.3, 0.5, 0.7):
                 t, v = timed(lambda: rpy_lib.product(x, a, f, method="tree", parameter=theta))
                 rows.append((n, f"tree THETA {theta}", t, np.linalg.norm(v - v_direct) / np.linalg.norm(v_direct)))

@@ -12,7 +12,7 @@ _lib.rpy_product.argtypes = [ctypes.c_int, _d, _d, _d, ctypes.c_double, ctypes.c
                              ctypes.c_int, ctypes.c_double, _d]
 _lib.rpy_block.argtypes = [ctypes.c_int, _d, _d, ctypes.c_double, ctypes.c_int, ctypes.c_double,
                            ctypes.c_int, ctypes.c_int, _d]
-METHODS = {"direct": 0, "tree": 1, "cutoff": 2}
+METHODS = {"rows": 0, "tree": 1, "cutoff": 2, "direct": 3}
 
 
 def _ptr(a):
@@ -23,6 +23,8 @@ def product(x, a, f, mu=1.0, wall_z=None, method="direct", parameter=0.0):
     x = np.ascontiguousarray(x, float)
     a = np.ascontiguousarray(a, float)
     f = np.ascontiguousarray(f, float)
+    if method == "direct" and wall_z is not None:
+        method = "rows"    # the symmetric path is free-space only, as in the fix
     v = np.zeros_like(x)
     _lib.rpy_product(len(a), _ptr(x), _ptr(a), _ptr(f), mu, wall_z is not None,
                      0.0 if wall_z is None else wall_z, METHODS[method], parameter, _ptr(v))

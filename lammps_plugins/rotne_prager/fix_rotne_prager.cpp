@@ -277,6 +277,13 @@ void FixRotnePrager::evaluate()
   if (method == TREE) {
     const RPY::Tree tree(sys, theta);
     tree.product_list(rows.data(), nmine, gv.data());
+  } else if (method == DIRECT && !wall) {
+    // free space: M_ij = M_ji, so the ranks share the pairs and sum the rows
+    std::vector<double> part(3 * static_cast<size_t>(total), 0.0), all(3 * static_cast<size_t>(total));
+    RPY::product_symmetric(sys, me, nprocs, part.data());
+    MPI_Allreduce(part.data(), all.data(), 3 * total, MPI_DOUBLE, MPI_SUM, world);
+    for (int k = 0; k < nmine; k++)
+      for (int d = 0; d < 3; d++) gv[3 * k + d] = all[3 * rows[k] + d];
   } else {
     RPY::product_list(sys, rows.data(), nmine, gv.data());
   }

@@ -6,7 +6,8 @@
 
 extern "C" {
 
-// v = M f for all n particles. method: 0 direct, 1 tree (theta), 2 cutoff (rc, wall only).
+// v = M f for all n particles. method: 0 direct by rows, 1 tree (theta), 2 cutoff (rc,
+// wall only), 3 direct using the symmetry of M (free space).
 void rpy_product(int n, const double *x, const double *a, const double *f, double mu, int wall,
                  double wall_z, int method, double parameter, double *v)
 {
@@ -22,6 +23,9 @@ void rpy_product(int n, const double *x, const double *a, const double *f, doubl
   if (method == 1) {
     RPY::Tree tree(s, parameter);
     tree.product_rows(0, n, v);
+  } else if (method == 3) {    // the symmetric direct path of serial and MPI runs
+    for (int k = 0; k < 3 * n; k++) v[k] = 0.0;
+    RPY::product_symmetric(s, 0, 1, v);
   } else {
     RPY::product_rows(s, 0, n, v);
   }

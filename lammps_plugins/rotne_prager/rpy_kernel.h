@@ -301,6 +301,74 @@ inline void product_rows(const System &s, int first, int last, double *v)
   product_list(s, rows.data(), last - first, v);
 }
 
+// Free-space product using M_ji = M_ij: rows i = rank, rank + nranks, ...
+// each visit the pairs j > i once and add to both v_i and v_j, so nranks
+// ranks share the n^2/2 pair evaluations; v (3n, zeroed by the caller) holds
+// this rank's part of every row, to be summed over ranks.
+inline void product_symmetric(const System &s, int rank, int nranks, double *v)
+{
+  const Columns c(s);
+  const int n = s.n;
+  std::vector<double> ux(n, 0.0), uy(n, 0.0), uz(n, 0.0);
+  std::vector<unsigned char> near(n, 0);
+  const double k = 1.0 / (8.0 * PI * s.mu);
+  const double *X = c.x.data(), *Y = c.y.data(), *Z = c.z.data(), *A = c.a.data();
+  const double *FX = c.fx.data(), *FY = c.fy.data(), *FZ = c.fz.data();
+  double *UX = ux.data(), *UY = uy.data(), *UZ = uz.data();
+  unsigned char *NEAR = near.data();
+  for (int i = rank; i < n; i += nranks) {
+    const double xi = X[i], yi = Y[i], zi = Z[i], ai = A[i], ai2 = ai * ai;
+    const double fxi = FX[i], fyi = FY[i], fzi = FZ[i];
+    double vx = 0.0, vy = 0.0, vz = 0.0;
+    int any_near = 0;
+#pragma omp simd reduction(+ : vx, vy, vz, any_near)
+    for (int j = i + 1; j < n; j++) {
+      const double dx = xi - X[j], dy = yi - Y[j], dz = zi - Z[j];
+      const double r2 = dx * dx + dy * dy + dz * dz;
+      const double sum = ai + A[j];
+      const bool is_near = r2 <= sum * sum;
+      NEAR[j] = is_near;
+      any_near += is_near;
+      const double inv_r2 = 1.0 / (is_near ? 1.0 : r2);
+      const double inv_r = std::sqrt(inv_r2);
+      const double s2 = (ai2 + A[j] * A[j]) * inv_r2;
+      const double pre = is_near ? 0.0 : k * inv_r;
+      const double c_id = pre * (1.0 + s2 / 3.0);
+      const double c_rr = pre * (1.0 - s2) * inv_r2;
+      const double pj = c_rr * (dx * FX[j] + dy * FY[j] + dz * FZ[j]);
+      const double pi = c_rr * (dx * fxi + dy * fyi + dz * fzi);
+      vx += c_id * FX[j] + pj * dx;
+      vy += c_id * FY[j] + pj * dy;
+      vz += c_id * FZ[j] + pj * dz;
+      UX[j] += c_id * fxi + pi * dx;
+      UY[j] += c_id * fyi + pi * dy;
+      UZ[j] += c_id * fzi + pi * dz;
+    }
+    double vi[3] = {vx, vy, vz};
+    self_block(s, i).apply_add(s.f + 3 * i, vi);
+    if (any_near) {
+      for (int j = i + 1; j < n; j++) {
+        if (!NEAR[j]) continue;
+        const Block b = pair_block(s, i, j);    // symmetric in free space
+        b.apply_add(s.f + 3 * j, vi);
+        double vj[3] = {0.0, 0.0, 0.0};
+        b.apply_transpose_add(s.f + 3 * i, vj);
+        UX[j] += vj[0];
+        UY[j] += vj[1];
+        UZ[j] += vj[2];
+      }
+    }
+    UX[i] += vi[0];
+    UY[i] += vi[1];
+    UZ[i] += vi[2];
+  }
+  for (int j = 0; j < n; j++) {
+    v[3 * j] = ux[j];
+    v[3 * j + 1] = uy[j];
+    v[3 * j + 2] = uz[j];
+  }
+}
+
 // Largest diagonal entry of any self block: the stiffest mode of explicit Euler.
 inline double max_self_mobility(const System &s)
 {
