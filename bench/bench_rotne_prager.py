@@ -69,6 +69,23 @@ def numpy_direct(x, a, f, mu=1.0, chunk=256):
     return v    # overlapping pairs are left out: a peer for timing, not for accuracy
 
 
+try:
+    import pystokes.unbounded
+
+    pystokes_available = True
+except ImportError:
+    pystokes_available = False
+
+
+def pystokes_product(x, a, f, mu=1.0):
+    """pystokes' RPY mobility (one radius, arrays laid out x..., y..., z...)."""
+    n = len(a)
+    rbm = pystokes.unbounded.Rbm(radius=float(a[0]), particles=n, viscosity=mu)
+    v = np.zeros(3 * n)
+    rbm.mobilityTT(v, np.ascontiguousarray(x.T.ravel()), np.ascontiguousarray(f.T.ravel()))
+    return v.reshape(3, n).T
+
+
 def lammps_eval_ms(n, nprocs, out):
     cmd = lmp_command(ROOT / "decks/validation/rp_pair.in",
                       {"layout": "layer", "n": n, "steps": 2, "preset": "tiny", "out": out}, nprocs)
@@ -107,13 +124,15 @@ def main(argv=None) -> int:
             if n <= 8000:
                 t, _ = timed(lambda: numpy_direct(x, a, f))
                 rows.append((n, "numpy direct peer", t, None))
-            try:
-                import pystokes  # noqa: F401
-
-                rows.append((n, "pystokes", math.nan, None))
-            except ImportError:
-                pass
-    print("pystokes: not installed (pip install pystokes), not timed")
+            if pystokes_available and n <= 8000:
+                # pystokes covers equal radii in free space: compare on a = 0.5
+                equal = np.full(n, 0.5)
+                t_ours, v_ours = timed(lambda: rpy_lib.product(x, equal, f))
+                rows.append((n, "direct, equal radii, kernel", t_ours, 0.0))
+                t, v = timed(lambda: pystokes_product(x, equal, f))
+                rows.append((n, "pystokes (plain RP at overlaps)", t, np.linalg.norm(v - v_ours) / np.linalg.norm(v_ours)))
+    if not pystokes_available:
+        print("pystokes: not installed (pip install pystokes), not timed")
     print(f"\n{'N':>6} {'method':<30} {'time/eval [ms]':>15} {'vs direct 1 core':>17} {'rel L2 error':>13}")
     ref = {n: t for n, name, t, _ in rows if name == "direct, kernel, 1 core"}
     for n, name, t, err in rows:
