@@ -4,12 +4,9 @@
 #include "rpy_kernel.h"
 #include "rpy_tree.h"
 
-extern "C" {
-
-// v = M f for all n particles. method: 0 direct by rows, 1 tree (theta), 2 cutoff (rc,
-// wall only), 3 direct using the symmetry of M (free space).
-void rpy_product(int n, const double *x, const double *a, const double *f, double mu, int wall,
-                 double wall_z, int method, double parameter, double *v)
+namespace {
+RPY::System make_system(int n, const double *x, const double *a, const double *f, double mu,
+                        int wall, double wall_z)
 {
   RPY::System s;
   s.n = n;
@@ -19,6 +16,18 @@ void rpy_product(int n, const double *x, const double *a, const double *f, doubl
   s.mu = mu;
   s.wall = wall != 0;
   s.wall_z = wall_z;
+  return s;
+}
+}    // namespace
+
+extern "C" {
+
+// v = M f for all n particles. method: 0 direct by rows, 1 tree (theta), 2 cutoff (rc,
+// wall only), 3 direct using the symmetry of M (free space).
+void rpy_product(int n, const double *x, const double *a, const double *f, double mu, int wall,
+                 double wall_z, int method, double parameter, double *v)
+{
+  RPY::System s = make_system(n, x, a, f, mu, wall, wall_z);
   s.cutoff = method == 2 ? parameter : 0.0;
   if (method == 1) {
     RPY::Tree tree(s, parameter);
@@ -35,13 +44,7 @@ void rpy_product(int n, const double *x, const double *a, const double *f, doubl
 void rpy_block(int n, const double *x, const double *a, double mu, int wall, double wall_z, int i,
                int j, double *out)
 {
-  RPY::System s;
-  s.n = n;
-  s.x = x;
-  s.a = a;
-  s.mu = mu;
-  s.wall = wall != 0;
-  s.wall_z = wall_z;
+  const RPY::System s = make_system(n, x, a, nullptr, mu, wall, wall_z);
   const RPY::Block b = i == j ? RPY::self_block(s, i) : RPY::pair_block(s, i, j);
   for (int k = 0; k < 9; k++) out[k] = b.m[k];
 }
