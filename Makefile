@@ -26,7 +26,7 @@ plugins: $(STAMP) $(FASTPARSE)
 
 # native number parser of the dump reader (postprocess/_fastparse.py)
 $(FASTPARSE): postprocess/_native/fastparse.cpp
-	g++ -std=c++17 -O3 -fPIC -shared -o $@.tmp $< && mv $@.tmp $@
+	g++ -std=c++17 -O3 -fPIC -shared -pthread -o $@.tmp $< && mv $@.tmp $@
 
 test: setup
 	$(VENV)/bin/pytest -q

@@ -6,6 +6,7 @@
 from __future__ import annotations
 
 import ctypes
+import os
 from pathlib import Path
 
 import numpy as np
@@ -17,6 +18,9 @@ def _load():
     if not _LIB_PATH.exists():
         raise ImportError(f"{_LIB_PATH} is missing: run `make setup` to build it")
     lib = ctypes.CDLL(str(_LIB_PATH))
+    lib.ga_parse_lines_mt.restype = ctypes.c_long
+    lib.ga_parse_lines_mt.argtypes = [ctypes.c_void_p, ctypes.c_long, ctypes.c_void_p, ctypes.c_long,
+                                      ctypes.c_long, ctypes.c_int, ctypes.POINTER(ctypes.c_long)]
     lib.ga_parse_table.restype = ctypes.c_long
     lib.ga_parse_table.argtypes = [ctypes.c_void_p, ctypes.c_long, ctypes.c_void_p, ctypes.c_long,
                                    ctypes.c_long, ctypes.c_long, ctypes.c_long,
@@ -53,6 +57,24 @@ def parse_into(buf, start: int, stop: int, table: np.ndarray, first: int, want: 
     if n < 0:
         raise ParseError(start + (-1 - n))
     return n, start + used.value
+
+
+THREADS = max(1, min(2, os.cpu_count() or 1))
+
+
+def parse_lines(buf, start: int, table: np.ndarray) -> int | None:
+    """Parse ``table.shape[1]`` lines of ``table.shape[0]`` numbers on several threads.
+
+    Returns the offset after the last number, or None when the buffer does
+    not hold that many well-formed lines (use :func:`parse_into` then).
+    """
+    raw = np.frombuffer(buf, dtype=np.uint8)
+    ncols, nrows = table.shape
+    used = ctypes.c_long(0)
+    n = _lib.ga_parse_lines_mt(raw.ctypes.data + start, raw.size - start, table.ctypes.data, nrows,
+                               ncols, THREADS, ctypes.byref(used))
+    del raw
+    return start + used.value if n == nrows * ncols else None
 
 
 def parse_doubles(buf, start: int, want: int, stop: int | None = None) -> tuple[np.ndarray, int]:

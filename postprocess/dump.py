@@ -28,9 +28,9 @@ from typing import Iterator
 
 import numpy as np
 
-from postprocess._fastparse import ParseError, parse_into
+from postprocess._fastparse import ParseError, parse_into, parse_lines
 
-CHUNK = 1 << 22    # bytes read per refill of a compressed stream
+CHUNK = 1 << 22    # bytes read per refill
 BOUNDARY_CODES = {0: "p", 1: "f", 2: "s", 3: "m"}
 
 
@@ -151,6 +151,20 @@ class _ByteSource:
     def read_table(self, nrows: int, ncols: int) -> tuple[np.ndarray, int]:
         """A (ncols, nrows) table of the next nrows*ncols numbers, and how many were found."""
         table = np.empty((ncols, nrows), dtype=np.float64)
+        # the usual case: the whole frame in the buffer, parsed on two threads;
+        # refill while the buffer is shorter than the frame looks (from its first line)
+        if nrows:
+            first = self.buf.find(b"\n", self.pos)
+            line_bytes = (first - self.pos + 1) if first >= 0 else len(self.buf) - self.pos + 1
+            expected = int(1.5 * line_bytes * nrows) + 64
+            while True:
+                end = parse_lines(self.buf, self.pos, table)
+                if end is not None:
+                    self.lineno += self.buf.count(b"\n", self.pos, end)
+                    self.pos = end
+                    return table, nrows * ncols
+                if len(self.buf) - self.pos >= expected or not self._refill():
+                    break
         want, have = nrows * ncols, 0
         while have < want:
             have += self._parse(table, have, want - have, hold_back_cut=not self.eof)

@@ -3,6 +3,7 @@
 // Eisel-Lemire/fast_float algorithm), several times faster than strtod.
 // Loaded by postprocess/_fastparse.py through ctypes.
 
+#include <algorithm>
 #include <charconv>
 #include <cstddef>
 
@@ -49,5 +50,72 @@ long ga_parse_table(const char *buf, long len, double *out, long want, long firs
   }
   *used = p - buf;
   return n;
+}
+}
+
+#include <cstring>
+#include <thread>
+
+extern "C" {
+
+// The same table parse split over `nthreads` threads at line boundaries, for
+// a block of `nrows` lines of `ncols` numbers each (a dump frame: one atom
+// per line). Returns nrows * ncols with *used past the last line's number,
+// or -2 when the buffer does not hold all the lines or a part does not parse
+// to its share (the caller then uses the single-thread parse, which names
+// the fault exactly).
+long ga_parse_lines_mt(const char *buf, long len, double *out, long nrows, long ncols,
+                       int nthreads, long *used)
+{
+  if (nthreads < 1) nthreads = 1;
+  // line starts of each thread's first row, and the end of the last row
+  long *starts = new long[nthreads + 1];
+  long rows_per = (nrows + nthreads - 1) / nthreads;
+  long pos = 0, row = 0;
+  int part = 0;
+  starts[0] = 0;
+  while (row < nrows) {
+    const char *nl = static_cast<const char *>(memchr(buf + pos, '\n', len - pos));
+    if (!nl) {
+      // the last row may end at the end of the buffer without a newline
+      if (row == nrows - 1) {
+        pos = len;
+        ++row;
+        break;
+      }
+      delete[] starts;
+      return -2;
+    }
+    pos = (nl - buf) + 1;
+    ++row;
+    if (row % rows_per == 0 && row < nrows) starts[++part] = pos;
+  }
+  const int parts = part + 1;
+  starts[parts] = pos;
+  long *counts = new long[parts];
+  long *ends = new long[parts];
+  auto work = [&](int p) {
+    const long first_row = p * rows_per;
+    const long want = (std::min(nrows, first_row + rows_per) - first_row) * ncols;
+    counts[p] = ga_parse_table(buf + starts[p], starts[p + 1] - starts[p], out, want,
+                               first_row * ncols, nrows, ncols, &ends[p]);
+    if (counts[p] != want) counts[p] = -1;
+  };
+  std::thread *threads = new std::thread[parts > 1 ? parts - 1 : 1];
+  for (int p = 1; p < parts; p++) threads[p - 1] = std::thread(work, p);
+  work(0);
+  for (int p = 1; p < parts; p++) threads[p - 1].join();
+  long total = 0;
+  bool ok = true;
+  for (int p = 0; p < parts; p++) {
+    if (counts[p] < 0) ok = false;
+    else total += counts[p];
+  }
+  *used = starts[parts - 1] + ends[parts - 1];
+  delete[] threads;
+  delete[] counts;
+  delete[] ends;
+  delete[] starts;
+  return ok && total == nrows * ncols ? total : -2;
 }
 }
