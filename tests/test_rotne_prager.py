@@ -253,3 +253,16 @@ def test_particles_below_a_noslip_wall_are_refused(out):
     with pytest.raises(DeckError) as err:
         run_deck(DECK, out, {"layout": "random", "n": 20, "wall": "noslip", "wall_z": 1.0})
     assert "is not above the no-slip wall at z = 1" in err.value.output
+
+
+def test_vectorised_wall_product_equals_the_exact_blocks():
+    rng = np.random.default_rng(12)
+    n = 60
+    x = np.c_[rng.uniform(0, 8, (n, 2)), rng.uniform(0.1, 3.0, n)]    # some below one radius
+    a = rng.uniform(0.3, 1.0, n)
+    f = rng.normal(size=(n, 3))
+    exact = (rpy_lib.matrix(x, a, wall_z=0.0) @ f.ravel()).reshape(n, 3)
+    fast = rpy_lib.product(x, a, f, wall_z=0.0)
+    assert np.abs(fast - exact).max() <= 1e-12 * np.abs(exact).max()
+    within = rpy_lib.product(x, a, f, wall_z=0.0, method="cutoff", parameter=100.0)
+    assert np.abs(within - exact).max() <= 1e-12 * np.abs(exact).max()

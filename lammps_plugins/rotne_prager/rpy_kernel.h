@@ -260,6 +260,132 @@ inline void near_sum(const System &s, const Columns &c, int begin, int end, int 
   }
 }
 
+// Wall-mode sum over j in [begin, end) (j in ``js`` when given) for target i,
+// in the same branch-light form as far_sum: the regularised heights H and
+// damping factors B are precomputed; pairs closer than a_i + a_j (and i
+// itself) get weight 0 and are added exactly by the caller.
+struct WallColumns {
+  std::vector<double> h, damp;
+  explicit WallColumns(const System &s) : h(s.n), damp(s.n)
+  {
+    for (int j = 0; j < s.n; j++) wall_height(s, j, h[j], damp[j]);
+  }
+};
+
+inline void wall_far_sum(const System &s, const Columns &c, const WallColumns &w, int i,
+                         const int *js, int count, double *vi)
+{
+  const double ai = c.a[i], ai2 = ai * ai, hi = w.h[i], bi = w.damp[i];
+  const double xi = c.x[i], yi = c.y[i];
+  const double k_free = 1.0 / (8.0 * PI * s.mu);
+  double vx = 0.0, vy = 0.0, vz = 0.0;
+#pragma omp simd reduction(+ : vx, vy, vz)
+  for (int q = 0; q < count; q++) {
+    const int j = js[q];
+    const double aj = c.a[j], hj = w.h[j];
+    const double dx = xi - c.x[j], dy = yi - c.y[j], dz = hi - hj;
+    const double r2 = dx * dx + dy * dy + dz * dz;
+    const double sum = ai + aj;
+    const bool skip = r2 <= sum * sum;
+    const double fx = c.fx[j], fy = c.fy[j], fz = c.fz[j];
+    // free-space part at the regularised heights
+    const double inv_r2 = 1.0 / (skip ? 1.0 : r2);
+    const double inv_r = std::sqrt(inv_r2);
+    const double s2 = (ai2 + aj * aj) * inv_r2;
+    const double pre = k_free * inv_r;
+    const double c_id = pre * (1.0 + s2 / 3.0);
+    const double c_rr = pre * (1.0 - s2) * inv_r2 * (dx * fx + dy * fy + dz * fz);
+    double ux = c_id * fx + c_rr * dx, uy = c_id * fy + c_rr * dy, uz = c_id * fz + c_rr * dz;
+    // Swan-Brady image correction (see wall_pair_correction)
+    const double a = std::sqrt(0.5 * (ai2 + aj * aj)), inva = 1.0 / a;
+    const double rx = dx * inva, ry = dy * inva, rz = (hi + hj) * inva;
+    const double h_hat = hj * inva / rz;
+    const double invR = 1.0 / std::sqrt(rx * rx + ry * ry + rz * rz);
+    const double ex = rx * invR, ey = ry * invR, ez = rz * invR;
+    const double invR3 = invR * invR * invR, invR5 = invR3 * invR * invR;
+    const double ez2 = ez * ez;
+    const double f1 = -(3.0 * (1.0 + 2.0 * h_hat * (1.0 - h_hat) * ez2) * invR
+                        + 2.0 * (1.0 - 3.0 * ez2) * invR3 - 2.0 * (1.0 - 5.0 * ez2) * invR5) / 3.0;
+    const double f2 = -(3.0 * (1.0 - 6.0 * h_hat * (1.0 - h_hat) * ez2) * invR
+                        - 6.0 * (1.0 - 5.0 * ez2) * invR3 + 10.0 * (1.0 - 7.0 * ez2) * invR5) / 3.0;
+    const double f3 = ez * (3.0 * h_hat * (1.0 - 6.0 * (1.0 - h_hat) * ez2) * invR
+                            - 6.0 * (1.0 - 5.0 * ez2) * invR3 + 10.0 * (2.0 - 7.0 * ez2) * invR5)
+        * 2.0 / 3.0;
+    const double f4 = ez * (3.0 * h_hat * invR - 10.0 * invR5) * 2.0 / 3.0;
+    const double f5 = -(3.0 * h_hat * h_hat * ez2 * invR + 3.0 * ez2 * invR3
+                        + (2.0 - 15.0 * ez2) * invR5) * 4.0 / 3.0;
+    const double kw = k_free * inva;
+    const double ef = ex * fx + ey * fy + ez * fz;
+    ux += kw * (f1 * fx + f2 * ex * ef + f3 * ex * fz);
+    uy += kw * (f1 * fy + f2 * ey * ef + f3 * ey * fz);
+    uz += kw * (f1 * fz + f2 * ez * ef + f4 * (ex * fx + ey * fy) + (f3 * ez + f4 * ez + f5) * fz);
+    const double scale = skip ? 0.0 : bi * w.damp[j];
+    vx += scale * ux;
+    vy += scale * uy;
+    vz += scale * uz;
+  }
+  vi[0] += vx;
+  vi[1] += vy;
+  vi[2] += vz;
+}
+
+// Uniform cells of side >= rc over the particles, for the cutoff method:
+// the pairs within rc of a particle lie in its own and the 26 adjacent cells.
+// Cells are visited in a fixed order, so every rank sums in the same order.
+class CellGrid {
+ public:
+  CellGrid(const System &s, double rc)
+  {
+    for (int d = 0; d < 3; d++) lo[d] = hi[d] = s.n ? s.x[d] : 0.0;
+    for (int i = 0; i < s.n; i++)
+      for (int d = 0; d < 3; d++) {
+        lo[d] = std::min(lo[d], s.x[3 * i + d]);
+        hi[d] = std::max(hi[d], s.x[3 * i + d]);
+      }
+    long total = 1;
+    for (int d = 0; d < 3; d++) {
+      dims[d] = std::max(1, static_cast<int>((hi[d] - lo[d]) / rc));
+      // keep the cell count bounded: wider cells are still correct
+      while (total * dims[d] > 4L * s.n + 64 && dims[d] > 1) dims[d] /= 2;
+      total *= dims[d];
+      side[d] = dims[d] > 1 ? (hi[d] - lo[d]) / dims[d] : INFINITY;
+    }
+    head.assign(total, -1);
+    next.assign(s.n, -1);
+    for (int i = s.n - 1; i >= 0; i--) {    // lists in increasing particle order
+      const long c = cell_of(s.x + 3 * i);
+      next[i] = head[c];
+      head[c] = i;
+    }
+  }
+
+  template <class Visit> void for_neighbours(const double *x, Visit visit) const
+  {
+    int c[3];
+    for (int d = 0; d < 3; d++) c[d] = index(x, d);
+    for (int a = std::max(0, c[0] - 1); a <= std::min(dims[0] - 1, c[0] + 1); a++)
+      for (int b = std::max(0, c[1] - 1); b <= std::min(dims[1] - 1, c[1] + 1); b++)
+        for (int e = std::max(0, c[2] - 1); e <= std::min(dims[2] - 1, c[2] + 1); e++)
+          for (int j = head[(static_cast<long>(a) * dims[1] + b) * dims[2] + e]; j >= 0; j = next[j])
+            visit(j);
+  }
+
+ private:
+  double lo[3], hi[3], side[3];
+  int dims[3];
+  std::vector<int> head, next;
+
+  int index(const double *x, int d) const
+  {
+    if (dims[d] == 1) return 0;
+    return std::min(dims[d] - 1, std::max(0, static_cast<int>((x[d] - lo[d]) / side[d])));
+  }
+  long cell_of(const double *x) const
+  {
+    return (static_cast<long>(index(x, 0)) * dims[1] + index(x, 1)) * dims[2] + index(x, 2);
+  }
+};
+
 // v_rows[k] = sum_j M_ij f_j for the rows i = rows[k], over every j.
 inline void product_list(const System &s, const int *rows, int count, double *v)
 {
@@ -275,22 +401,37 @@ inline void product_list(const System &s, const int *rows, int count, double *v)
     }
     return;
   }
+  // above a wall: candidates j (all, or those within the cutoff), a
+  // vectorised sum over the separated ones, exact blocks for the overlapping
+  const Columns c(s);
+  const WallColumns w(s);
   const double cut2 = s.cutoff > 0.0 ? s.cutoff * s.cutoff : 0.0;
+  const CellGrid *grid = s.cutoff > 0.0 ? new CellGrid(s, s.cutoff) : nullptr;
+  std::vector<int> candidates;
+  candidates.reserve(s.n);
   for (int k = 0; k < count; k++) {
     const int i = rows[k];
+    candidates.clear();
+    if (grid) {
+      grid->for_neighbours(s.x + 3 * i, [&](int j) {
+        const double dx = c.x[i] - c.x[j], dy = c.y[i] - c.y[j], dz = c.z[i] - c.z[j];
+        if (dx * dx + dy * dy + dz * dz <= cut2) candidates.push_back(j);
+      });
+    } else {
+      for (int j = 0; j < s.n; j++) candidates.push_back(j);
+    }
     double vi[3] = {0.0, 0.0, 0.0};
     self_block(s, i).apply_add(s.f + 3 * i, vi);
-    for (int j = 0; j < s.n; j++) {
-      if (j == i) continue;
-      if (cut2 > 0.0) {
-        const double dx = s.x[3 * i] - s.x[3 * j], dy = s.x[3 * i + 1] - s.x[3 * j + 1],
-                     dz = s.x[3 * i + 2] - s.x[3 * j + 2];
-        if (dx * dx + dy * dy + dz * dz > cut2) continue;
-      }
+    wall_far_sum(s, c, w, i, candidates.data(), static_cast<int>(candidates.size()), vi);
+    for (int j : candidates) {    // overlapping pairs exactly (at the regularised heights)
+      const double dx = c.x[i] - c.x[j], dy = c.y[i] - c.y[j], dz = w.h[i] - w.h[j];
+      const double sum = c.a[i] + c.a[j];
+      if (j == i || dx * dx + dy * dy + dz * dz > sum * sum) continue;
       pair_block(s, i, j).apply_add(s.f + 3 * j, vi);
     }
     for (int d = 0; d < 3; d++) v[3 * k + d] = vi[d];
   }
+  delete grid;
 }
 
 // rows [first, last)
