@@ -10,6 +10,7 @@ import pytest
 import zstandard
 
 import postprocess.dump as dump
+import postprocess.dump_text as dump_text
 from postprocess.dump import DumpFormatError, iter_frames, read_last
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -49,7 +50,7 @@ def write_text(path, frames):
 @pytest.mark.parametrize("suffix", [".txt", ".gz", ".zst"])
 def test_round_trip_of_written_frames(tmp_path, suffix, monkeypatch):
     # a tiny refill size makes numbers straddle chunk boundaries
-    monkeypatch.setattr(dump, "CHUNK", 97)
+    monkeypatch.setattr(dump_text, "CHUNK", 97)
     rng = np.random.default_rng(7)
     frames = random_frames(rng)
     path = tmp_path / f"d{suffix}"

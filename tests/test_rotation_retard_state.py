@@ -1,7 +1,6 @@
 """fix rotation/retard: sliding/rolling hysteresis and the bb/bw parameter-set rule."""
 
 import numpy as np
-import pytest
 
 from dumpfile import read_frames
 from workflows.deck_runner import run_deck
