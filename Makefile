@@ -41,4 +41,4 @@ bench: setup
 
 clean:
 	$(MAKE) -C lammps_plugins clean
-	rm -rf out .pytest_cache
+	rm -rf out .pytest_cache $(FASTPARSE)
