@@ -8,7 +8,9 @@ STAMP   := $(VENV)/.installed
 NP      ?= 2
 FASTPARSE := postprocess/_native/libgafastparse.so
 
-.PHONY: setup plugins test demo bench clean
+SWEEP   ?= workflows/sweeps/restitution.toml
+
+.PHONY: setup plugins test demo bench sweep clean
 
 setup: $(STAMP) plugins
 
@@ -33,6 +35,9 @@ test: setup
 
 demo: setup
 	$(VPY) -m workflows.validation
+
+sweep: setup
+	$(VPY) -m workflows.sweep $(SWEEP) --jobs $(NP)
 
 bench: setup
 	$(VPY) bench/bench_rotation_retard.py

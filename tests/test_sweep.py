@@ -1,0 +1,125 @@
+"""workflows.sweep: complete, resume after a kill, record failures, refuse bad specs."""
+
+import csv
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from workflows.sweep import main
+
+ROOT = Path(__file__).resolve().parent.parent
+DECK = "decks/validation/collision.in"
+
+
+def write_spec(tmp_path, body, name="spec"):
+    path = tmp_path / f"{name}.toml"
+    path.write_text(f'name = "{name}"\ndeck = "{DECK}"\npreset = "tiny"\n' + body)
+    return path
+
+
+FOUR = """
+[grid]
+e = [0.2, 0.4, 0.6, 0.8]
+
+[[analyses]]
+name = "result"
+keys = ["e_measured"]
+
+[[plots]]
+x = "e"
+y = "e_measured"
+"""
+
+
+def index(out):
+    with open(out / "index.csv") as fh:
+        return list(csv.DictReader(fh))
+
+
+def test_four_point_sweep_completes_with_its_index(tmp_path):
+    out = tmp_path / "out"
+    assert main([str(write_spec(tmp_path, FOUR)), "--out", str(out), "--jobs", "2"]) == 0
+    rows = index(out)
+    assert [r["status"] for r in rows] == ["ok"] * 4
+    for r in rows:
+        assert float(r["e_measured"]) == pytest.approx(float(r["e"]), rel=0.01)
+    assert len({r["key"] for r in rows}) == 4
+    assert (out / "e_measured_vs_e.png").exists()
+    # run.json in each run directory records its state point
+    for r in rows:
+        record = json.loads((out / "runs" / r["key"] / "run.json").read_text())
+        assert record["variables"]["e"] == r["e"] and r["key"] in record["out"]
+
+
+def test_killed_sweep_resumes_without_redoing_or_losing_runs(tmp_path):
+    spec = write_spec(tmp_path, FOUR.replace("0.2, 0.4, 0.6, 0.8", "0.2, 0.4, 0.6, 0.8")
+                      + "\n[fixed]\ndt = 2e-8\n")
+    out = tmp_path / "out"
+    proc = subprocess.Popen([sys.executable, "-m", "workflows.sweep", str(spec), "--out", str(out)],
+                            cwd=ROOT, start_new_session=True, stdout=subprocess.DEVNULL,
+                            stderr=subprocess.DEVNULL)
+    deadline = time.time() + 120
+    while time.time() < deadline and not list(out.glob("runs/*/products.json")):
+        time.sleep(0.02)
+    os.killpg(proc.pid, signal.SIGKILL)
+    proc.wait()
+    done_before = {p.parent.name: p.stat().st_mtime_ns for p in out.glob("runs/*/products.json")}
+    assert 1 <= len(done_before) < 4, "the kill must land mid-sweep"
+    assert main([str(spec), "--out", str(out)]) == 0
+    rows = index(out)
+    assert len(rows) == 4 and len({r["key"] for r in rows}) == 4
+    assert all(r["status"] == "ok" for r in rows)
+    for key, mtime in done_before.items():    # finished runs were not redone
+        assert (out / "runs" / key / "products.json").stat().st_mtime_ns == mtime
+        assert (out / "runs" / key / "attempts.log").read_text().count("start") == 1
+
+
+def test_a_failing_point_is_recorded_and_the_rest_finish(tmp_path):
+    spec = write_spec(tmp_path, """
+[[points]]
+e = 0.5
+
+[[points]]
+e = 0.5
+dt = 1e-4
+
+[[points]]
+e = 0.7
+
+[[analyses]]
+name = "result"
+keys = ["e_measured"]
+""")
+    out = tmp_path / "out"
+    assert main([str(spec), "--out", str(out)]) == 1
+    rows = index(out)
+    assert [r["status"] for r in rows] == ["ok", "failed", "ok"]
+    failed = json.loads((out / "runs" / rows[1]["key"] / "failed.json").read_text())
+    assert "time-step guard" in failed["log_tail"]
+
+
+@pytest.mark.parametrize("body,message", [
+    ("[grid]\nfrobnicate = [1, 2]\n", "'frobnicate' is not a variable of decks/validation/collision.in"),
+    ("[grid]\ne = []\n", "grid variable 'e' needs a non-empty list of values"),
+    ("[grid\ne = [0.5]\n", "malformed TOML"),
+    ("[grid]\ne = [0.5]\n[[points]]\ne = 0.3\n", "give exactly one of [grid] or [[points]]"),
+    ("[grid]\ne = [0.5]\n[[analyses]]\nname = \"fourier\"\nkeys = [\"x\"]\n", "unknown analysis 'fourier'"),
+])
+def test_bad_spec_exits_2_before_any_run(tmp_path, capsys, body, message):
+    out = tmp_path / "out"
+    assert main([str(write_spec(tmp_path, body)), "--out", str(out)]) == 2
+    assert message in capsys.readouterr().err
+    assert not out.exists()
+
+
+def test_missing_deck_is_a_bad_spec(tmp_path, capsys):
+    path = tmp_path / "s.toml"
+    path.write_text('deck = "decks/nothere.in"\n[grid]\ne = [1]\n')
+    assert main([str(path)]) == 2
+    assert "deck 'decks/nothere.in' does not exist" in capsys.readouterr().err
