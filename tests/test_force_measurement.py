@@ -25,7 +25,7 @@ def test_plate_carries_the_downslope_weight_within_2_percent(out, theta, nprocs)
 def test_force_file_is_in_ave_time_style_and_feeds_the_impact_analysis(out, tmp_path):
     run_deck(DECK, out, {"theta": 30.0})
     table = read_force_file(out / "forces.txt")
-    assert table.columns == ["time", "plate_fx", "plate_fy", "plate_fz"]
+    assert table.columns == ["TimeStep", "time", "plate_fx", "plate_fy", "plate_fz"]
     summary = tmp_path / "impact.json"
     assert postprocess(["impact", str(out / "forces.txt"), "--normal", "1", "0", "0",
                         "--json", str(summary)]) == 0

@@ -1,0 +1,34 @@
+"""decks/channel.in (study 001, section 3.1): runs, writes its force file and dump, refuses bad input."""
+
+import pytest
+
+from postprocess.dump import iter_frames
+from postprocess.forcefile import read_force_file
+from workflows.deck_runner import DeckError, run_deck
+
+DECK = "decks/channel.in"
+
+
+@pytest.mark.parametrize("nprocs", [1, 2])
+def test_tiny_channel_produces_forces_and_dump(out, nprocs):
+    run = run_deck(DECK, out, {"angle": 50, "cs": "cs4"}, nprocs)
+    forces = read_force_file(out / "forces.txt")
+    assert forces.columns == ["TimeStep", "time", "plate_fx", "plate_fy", "plate_fz"]
+    assert forces["time"][-1] == pytest.approx(0.8, abs=0.002)
+    assert forces["plate_fx"].max() > 0, "the flow must reach the plate"
+    frames = list(iter_frames(out / "dump.flow"))
+    assert len(frames) > 10 and frames[-1].natoms == 300
+    assert run.record()["variables"]["cs"] == "cs4"
+
+
+@pytest.mark.parametrize("variables,message", [
+    ({"preset": "huge"}, "channel: -var preset must be tiny, small or paper, got huge"),
+    ({"angle": -10}, "channel: -var angle must be between 0 and 90 degrees, got -10"),
+    ({"cs": "cs9"}, "channel: no case-study set decks/include/rotation/cs9.in (use cs1..cs8)"),
+])
+def test_bad_input_stops_before_any_run(out, variables, message):
+    with pytest.raises(DeckError) as err:
+        run_deck(DECK, out, variables)
+    assert err.value.returncode == 2
+    assert f"ERROR: {message}" in err.value.output
+    assert "Setting up Verlet run" not in err.value.output
