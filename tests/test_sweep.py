@@ -123,3 +123,17 @@ def test_missing_deck_is_a_bad_spec(tmp_path, capsys):
     path.write_text('deck = "decks/nothere.in"\n[grid]\ne = [1]\n')
     assert main([str(path)]) == 2
     assert "deck 'decks/nothere.in' does not exist" in capsys.readouterr().err
+
+
+def test_impact_analysis_of_force_files_in_a_sweep(tmp_path):
+    spec = tmp_path / "plates.toml"
+    spec.write_text('name = "plates"\ndeck = "decks/validation/plate_heap.in"\npreset = "tiny"\n'
+                    '[grid]\ntheta = [30]\n'
+                    '[[analyses]]\nname = "impact"\nfiles = "forces.txt"\n'
+                    'params = { normal = [1.0, 0.0, 0.0] }\nkeys = ["peak_normal"]\n'
+                    '[[analyses]]\nname = "result"\nkeys = ["weight_component"]\n')
+    out = tmp_path / "out"
+    assert main([str(spec), "--out", str(out)]) == 0
+    row = index(out)[0]
+    # the heap settles against the plate: the largest 1-ms mean is at least its weight component
+    assert float(row["peak_normal"]) >= 0.98 * float(row["weight_component"])

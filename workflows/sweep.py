@@ -113,9 +113,9 @@ class Spec:
                 self.points.append(point)
         self.analyses = list(data.get("analyses", []))
         for a in self.analyses:
-            if a.get("name") not in ANALYSES and a.get("name") != "result":
-                raise SpecError(f"{self.path}: unknown analysis '{a.get('name')}' (use result or "
-                                f"{', '.join(ANALYSES)})")
+            if a.get("name") not in ANALYSES and a.get("name") not in ("result", "impact"):
+                raise SpecError(f"{self.path}: unknown analysis '{a.get('name')}' (use result, "
+                                f"impact or {', '.join(ANALYSES)})")
             if not a.get("keys"):
                 raise SpecError(f"{self.path}: analysis '{a['name']}' needs 'keys' (scalars to index)")
         self.plots = list(data.get("plots", []))
@@ -131,6 +131,16 @@ def _analyse(run_dir: Path, analyses: list[dict]) -> dict:
     for a in analyses:
         if a["name"] == "result":
             result = json.loads((run_dir / "result.json").read_text())
+        elif a["name"] == "impact":    # force files: scalars of the first (or only) obstacle
+            from postprocess.forcefile import read_force_file
+            from postprocess.impact import Impact
+
+            files = sorted(run_dir.glob(a.get("files", "forces.txt")))
+            if not files:
+                raise FileNotFoundError(f"{run_dir}: no files match '{a.get('files', 'forces.txt')}'")
+            analysis = Impact(**a.get("params", {"normal": [1, 0, 0]}))
+            obstacles = analysis.run(read_force_file(p) for p in files).results["obstacles"]
+            result = next(iter(obstacles.values()))
         else:
             import importlib
 
