@@ -107,38 +107,52 @@ inline Block wall_self(double h, double a, double mu)
   return b;
 }
 
+// Swan-Brady image factors for a pair at (rx, ry, rz) = (x_i - x_j, y_i - y_j,
+// h_i + h_j) / a from j's image, h_hat = h_j / (h_i + h_j); the correction
+// block, in units of 1/(8 pi mu a), is assembled from these in wall_pair_correction.
+struct WallFactors {
+  double ex, ey, ez, f1, f2, f3, f4, f5;
+};
+
+inline WallFactors wall_factors(double rx, double ry, double rz, double h_hat)
+{
+  WallFactors w;
+  const double invR = 1.0 / std::sqrt(rx * rx + ry * ry + rz * rz);
+  w.ex = rx * invR;
+  w.ey = ry * invR;
+  w.ez = rz * invR;
+  const double invR3 = invR * invR * invR, invR5 = invR3 * invR * invR;
+  const double ez2 = w.ez * w.ez;
+  w.f1 = -(3.0 * (1.0 + 2.0 * h_hat * (1.0 - h_hat) * ez2) * invR + 2.0 * (1.0 - 3.0 * ez2) * invR3
+           - 2.0 * (1.0 - 5.0 * ez2) * invR5) / 3.0;
+  w.f2 = -(3.0 * (1.0 - 6.0 * h_hat * (1.0 - h_hat) * ez2) * invR - 6.0 * (1.0 - 5.0 * ez2) * invR3
+           + 10.0 * (1.0 - 7.0 * ez2) * invR5) / 3.0;
+  w.f3 = w.ez * (3.0 * h_hat * (1.0 - 6.0 * (1.0 - h_hat) * ez2) * invR
+                 - 6.0 * (1.0 - 5.0 * ez2) * invR3 + 10.0 * (2.0 - 7.0 * ez2) * invR5) * 2.0 / 3.0;
+  w.f4 = w.ez * (3.0 * h_hat * invR - 10.0 * invR5) * 2.0 / 3.0;
+  w.f5 = -(3.0 * h_hat * h_hat * ez2 * invR + 3.0 * ez2 * invR3 + (2.0 - 15.0 * ez2) * invR5)
+      * 4.0 / 3.0;
+  return w;
+}
+
 // Swan-Brady wall correction of the pair block (added to the free-space block).
 // d = x_i - x_j, hi and hj heights above the wall (>= a), a the pair radius.
 inline Block wall_pair_correction(const double *d, double hi, double hj, double a, double mu)
 {
   const double inva = 1.0 / a;
-  const double rx = d[0] * inva, ry = d[1] * inva, rz = (hi + hj) * inva;    // to the image of j
-  const double h_hat = (hj * inva) / rz;
-  const double invR = 1.0 / std::sqrt(rx * rx + ry * ry + rz * rz);
-  const double ex = rx * invR, ey = ry * invR, ez = rz * invR;
-  const double invR3 = invR * invR * invR, invR5 = invR3 * invR * invR;
-  const double ez2 = ez * ez;
-  const double f1 = -(3.0 * (1.0 + 2.0 * h_hat * (1.0 - h_hat) * ez2) * invR
-                      + 2.0 * (1.0 - 3.0 * ez2) * invR3 - 2.0 * (1.0 - 5.0 * ez2) * invR5) / 3.0;
-  const double f2 = -(3.0 * (1.0 - 6.0 * h_hat * (1.0 - h_hat) * ez2) * invR
-                      - 6.0 * (1.0 - 5.0 * ez2) * invR3 + 10.0 * (1.0 - 7.0 * ez2) * invR5) / 3.0;
-  const double f3 = ez * (3.0 * h_hat * (1.0 - 6.0 * (1.0 - h_hat) * ez2) * invR
-                          - 6.0 * (1.0 - 5.0 * ez2) * invR3 + 10.0 * (2.0 - 7.0 * ez2) * invR5)
-      * 2.0 / 3.0;
-  const double f4 = ez * (3.0 * h_hat * invR - 10.0 * invR5) * 2.0 / 3.0;
-  const double f5 = -(3.0 * h_hat * h_hat * ez2 * invR + 3.0 * ez2 * invR3
-                      + (2.0 - 15.0 * ez2) * invR5) * 4.0 / 3.0;
+  const double rz = (hi + hj) * inva;    // to the image of j
+  const WallFactors w = wall_factors(d[0] * inva, d[1] * inva, rz, hj * inva / rz);
   const double pre = 1.0 / (8.0 * PI * mu * a);
   Block b;
-  b.m[0] = pre * (f1 + f2 * ex * ex);
-  b.m[1] = pre * (f2 * ex * ey);
-  b.m[2] = pre * (f2 * ex * ez + f3 * ex);
-  b.m[3] = pre * (f2 * ey * ex);
-  b.m[4] = pre * (f1 + f2 * ey * ey);
-  b.m[5] = pre * (f2 * ey * ez + f3 * ey);
-  b.m[6] = pre * (f2 * ez * ex + f4 * ex);
-  b.m[7] = pre * (f2 * ez * ey + f4 * ey);
-  b.m[8] = pre * (f1 + f2 * ez2 + f3 * ez + f4 * ez + f5);
+  b.m[0] = pre * (w.f1 + w.f2 * w.ex * w.ex);
+  b.m[1] = pre * (w.f2 * w.ex * w.ey);
+  b.m[2] = pre * (w.f2 * w.ex * w.ez + w.f3 * w.ex);
+  b.m[3] = pre * (w.f2 * w.ey * w.ex);
+  b.m[4] = pre * (w.f1 + w.f2 * w.ey * w.ey);
+  b.m[5] = pre * (w.f2 * w.ey * w.ez + w.f3 * w.ey);
+  b.m[6] = pre * (w.f2 * w.ez * w.ex + w.f4 * w.ex);
+  b.m[7] = pre * (w.f2 * w.ez * w.ey + w.f4 * w.ey);
+  b.m[8] = pre * (w.f1 + w.f2 * w.ez * w.ez + w.f3 * w.ez + w.f4 * w.ez + w.f5);
   return b;
 }
 
@@ -298,22 +312,10 @@ inline void wall_far_sum(const System &s, const Columns &c, const WallColumns &w
     double ux = c_id * fx + c_rr * dx, uy = c_id * fy + c_rr * dy, uz = c_id * fz + c_rr * dz;
     // Swan-Brady image correction (see wall_pair_correction)
     const double a = std::sqrt(0.5 * (ai2 + aj * aj)), inva = 1.0 / a;
-    const double rx = dx * inva, ry = dy * inva, rz = (hi + hj) * inva;
-    const double h_hat = hj * inva / rz;
-    const double invR = 1.0 / std::sqrt(rx * rx + ry * ry + rz * rz);
-    const double ex = rx * invR, ey = ry * invR, ez = rz * invR;
-    const double invR3 = invR * invR * invR, invR5 = invR3 * invR * invR;
-    const double ez2 = ez * ez;
-    const double f1 = -(3.0 * (1.0 + 2.0 * h_hat * (1.0 - h_hat) * ez2) * invR
-                        + 2.0 * (1.0 - 3.0 * ez2) * invR3 - 2.0 * (1.0 - 5.0 * ez2) * invR5) / 3.0;
-    const double f2 = -(3.0 * (1.0 - 6.0 * h_hat * (1.0 - h_hat) * ez2) * invR
-                        - 6.0 * (1.0 - 5.0 * ez2) * invR3 + 10.0 * (1.0 - 7.0 * ez2) * invR5) / 3.0;
-    const double f3 = ez * (3.0 * h_hat * (1.0 - 6.0 * (1.0 - h_hat) * ez2) * invR
-                            - 6.0 * (1.0 - 5.0 * ez2) * invR3 + 10.0 * (2.0 - 7.0 * ez2) * invR5)
-        * 2.0 / 3.0;
-    const double f4 = ez * (3.0 * h_hat * invR - 10.0 * invR5) * 2.0 / 3.0;
-    const double f5 = -(3.0 * h_hat * h_hat * ez2 * invR + 3.0 * ez2 * invR3
-                        + (2.0 - 15.0 * ez2) * invR5) * 4.0 / 3.0;
+    const double rz = (hi + hj) * inva;
+    const WallFactors wf = wall_factors(dx * inva, dy * inva, rz, hj * inva / rz);
+    const double ex = wf.ex, ey = wf.ey, ez = wf.ez;
+    const double f1 = wf.f1, f2 = wf.f2, f3 = wf.f3, f4 = wf.f4, f5 = wf.f5;
     const double kw = k_free * inva;
     const double ef = ex * fx + ey * fy + ez * fz;
     ux += kw * (f1 * fx + f2 * ex * ef + f3 * ex * fz);
