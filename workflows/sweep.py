@@ -21,7 +21,9 @@ sweep: one row per state point with its variables, the analyses' scalars,
 from __future__ import annotations
 
 import argparse
+import csv
 import hashlib
+import io
 import itertools
 import json
 import os
@@ -212,9 +214,6 @@ def write_index(spec: Spec, out: Path) -> list[dict]:
     variables = sorted({k for r in rows for k in r["variables"]})
     scalars = [k for a in spec.analyses for k in a["keys"]]
     header = ["key"] + variables + scalars + ["wall_s", "status"]
-    import csv
-    import io
-
     buffer = io.StringIO()
     writer = csv.writer(buffer)
     writer.writerow(header)

@@ -149,11 +149,6 @@ int FixRotnePrager::setmask()
   return INITIAL_INTEGRATE;
 }
 
-void FixRotnePrager::init()
-{
-  check_atoms();
-}
-
 // Radii must be positive; with a wall every particle must be above it; the
 // explicit Euler step on the contact spring must be stable.
 void FixRotnePrager::check_atoms()
@@ -196,6 +191,7 @@ void FixRotnePrager::check_atoms()
   }
 }
 
+// checked once per run, before the first step: radii, wall, time step
 void FixRotnePrager::setup(int)
 {
   check_atoms();

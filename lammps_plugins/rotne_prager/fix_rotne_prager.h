@@ -18,7 +18,6 @@ class FixRotnePrager : public Fix {
   FixRotnePrager(class LAMMPS *, int, char **);
   ~FixRotnePrager() override;
   int setmask() override;
-  void init() override;
   void setup(int) override;
   void initial_integrate(int) override;
   double compute_vector(int) override;
