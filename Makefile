@@ -10,7 +10,7 @@ FASTPARSE := postprocess/_native/libgafastparse.so
 
 SWEEP   ?= workflows/sweeps/restitution.toml
 
-.PHONY: setup plugins test demo bench sweep clean
+.PHONY: setup plugins test demo validate bench sweep clean
 
 setup: $(STAMP) plugins
 
@@ -33,7 +33,12 @@ $(FASTPARSE): postprocess/_native/fastparse.cpp
 test: setup
 	$(VENV)/bin/pytest -q
 
+# the main job: the study-001 chute with its dam (small preset), into out/demo/
 demo: setup
+	$(VPY) -m workflows.demo --np $(NP)
+
+# the contact-law validation table, serial and on two ranks
+validate: setup
 	$(VPY) -m workflows.validation
 
 sweep: setup

@@ -66,6 +66,20 @@ def deposit_map(frame, flow_axis: str, vertical_axis: str, path) -> None:
     plt.close(fig)
 
 
+def deposit_plan(frame, path, across: str = "y", along: str = "x", height: str = "z") -> None:
+    """Plan view of a deposit (study 001, Figs. 7 and 10), balls coloured by height."""
+    fig, ax = plt.subplots(figsize=(9, 4))
+    order = np.argsort(frame[height])
+    points = ax.scatter(frame[along][order], frame[across][order], s=1.5,
+                        c=frame[height][order], cmap="viridis")
+    fig.colorbar(points, ax=ax, label=height)
+    ax.set_aspect("equal")
+    ax.set_xlabel(along)
+    ax.set_ylabel(across)
+    save_figure(fig, path)
+    plt.close(fig)
+
+
 def mu_against(values, mus, parameter: str, path, groups=None) -> None:
     """Global friction mu = H_cm/L_cm against a swept parameter (study 003, Figs. 11-12).
 

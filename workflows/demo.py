@@ -1,0 +1,147 @@
+"""The README's main job: the chute of study 001 with its dam, post-processed.
+
+``python -m workflows.demo`` (what ``make demo`` runs) runs ``decks/chute.in``
+with ``-var dam 1`` at the ``small`` preset on two ranks, then writes into
+``out/demo/``:
+
+* ``dam_force.png``  normal and shear force on the dam's front face against
+  time (study 001, eq. 4 and Fig. 8);
+* ``deposit_map.png`` plan view of the last frame, coloured by height;
+* ``snapshots/``     the deck's ``dump image`` frames in the studies' five
+  speed bands (Fig. 5), named by time;
+* ``summary.json``   peak forces, impulse, runout and run time.
+
+It prints where these are. Exit 1 when the deck fails (its log tail is
+printed), 2 on bad arguments.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import re
+import shutil
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+from postprocess.dump import iter_frames, read_last
+from postprocess.forcefile import read_force_file
+from postprocess.impact import Impact
+from postprocess.output import write_json
+from postprocess.plots import deposit_plan, force_time
+from postprocess.runout import Runout
+from workflows.deck_runner import DeckError, run_deck
+
+DECK = "decks/chute.in"
+# the bed geometry of decks/include/chute_bed.in (study 001, section 3.2)
+INCLINE, TRANSITION = 1.56, 0.37
+
+
+def bed_end_of_transition_x(angle_deg: float) -> float:
+    """x of the lower tangent point, where the horizontal run-out starts."""
+    theta = math.radians(angle_deg)
+    radius = TRANSITION / theta
+    return INCLINE * math.cos(theta) + radius * math.sin(theta)
+
+
+def dam_normal(angle_deg: float) -> tuple[float, float, float]:
+    """Unit normal of the dam's front face, pointing down-slope (the dam stands normal to the bed)."""
+    theta = math.radians(angle_deg)
+    return (math.cos(theta), 0.0, -math.sin(theta))
+
+
+def collect_snapshots(run_dir: Path, dest: Path, dt: float) -> list[Path]:
+    dest.mkdir(parents=True, exist_ok=True)
+    copied = []
+    for image in sorted(run_dir.glob("snap.*.jpg"), key=lambda p: int(p.name.split(".")[1])):
+        step = int(re.fullmatch(r"snap\.(\d+)\.jpg", image.name).group(1))
+        target = dest / f"snap_t{step * dt:06.3f}s.jpg"
+        shutil.copyfile(image, target)
+        copied.append(target)
+    return copied
+
+
+def variable_value(record: dict, name: str) -> str:
+    """Value of a deck variable in run.json (equal-style ones read "formula value")."""
+    return str(record["variables"][name]).split()[-1]
+
+
+def summarise(run_dir: Path, out: Path) -> dict:
+    record = json.loads((run_dir / "run.json").read_text())
+    angle = float(variable_value(record, "angle"))
+    density = float(variable_value(record, "cs_density"))
+    dt = float(variable_value(record, "dt"))
+
+    impact = Impact(normal=dam_normal(angle)).run([read_force_file(run_dir / "forces.txt")])
+    dam = impact.results.obstacles["forces"]
+    force_time({"dam": dam}, out / "dam_force.png")
+
+    runout = Runout(flow_axis="x", vertical_axis="z", density=density, dt=dt)
+    runout.run(iter_frames(run_dir / "dump.flow"))
+    deposit = read_last(run_dir / "dump.deposit")
+    deposit_plan(deposit, out / "deposit_map.png")
+    y = deposit["y"]
+    snapshots = collect_snapshots(run_dir, out / "snapshots", dt)
+    x_runout_start = bed_end_of_transition_x(angle)
+    return {
+        "deck": DECK,
+        "variables": {k: variable_value(record, k) for k in ("preset", "angle", "cs", "dam", "nballs", "dt")},
+        "ranks": record.get("nprocs"),
+        "run_wall_s": record.get("wall_s"),
+        "peak_normal_force_N": dam["peak_normal"],
+        "time_of_peak_s": dam["time_of_peak"],
+        "peak_shear_force_N": dam["peak_shear"],
+        "impulse_normal_Ns": dam["impulse_normal"],
+        "runout_front_x_m": runout.results.front,
+        "runout_past_transition_m": runout.results.front - x_runout_start,
+        "centre_of_mass_travel_m": runout.results.L_cm,
+        "centre_of_mass_drop_m": runout.results.H_cm,
+        "mu_global": runout.results.mu_global,
+        "deposit_width_m": float(np.percentile(y, 99) - np.percentile(y, 1)),
+        "snapshots": [str(p) for p in snapshots],
+    }
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m workflows.demo", description=__doc__.splitlines()[0])
+    parser.add_argument("--preset", default="small", choices=["tiny", "small", "paper"])
+    parser.add_argument("--np", type=int, default=2, help="MPI ranks (default 2)")
+    parser.add_argument("--out", type=Path, default=Path("out/demo"))
+    parser.add_argument("--timeout", type=float, default=1800, help="deck time limit [s]")
+    args = parser.parse_args(argv)
+    if args.np < 1:
+        parser.error(f"--np must be >= 1, got {args.np}")
+
+    out = args.out.resolve()
+    run_dir = out / "run"
+    if run_dir.exists():
+        shutil.rmtree(run_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    print(f"running {DECK} -var preset {args.preset} -var dam 1 on {args.np} rank(s) ...", flush=True)
+    start = time.perf_counter()
+    try:
+        run_deck(DECK, run_dir, {"preset": args.preset, "dam": 1}, nprocs=args.np, timeout=args.timeout)
+    except DeckError as error:
+        print(f"demo: {error}", file=sys.stderr)
+        return 1
+    elapsed = time.perf_counter() - start
+    summary = summarise(run_dir, out)
+    summary["demo_wall_s"] = time.perf_counter() - start
+    write_json(out / "summary.json", summary)
+    print(f"deck finished in {elapsed:.0f} s; peak normal force on the dam "
+          f"{summary['peak_normal_force_N']:.3g} N at t = {summary['time_of_peak_s']:.3f} s; "
+          f"runout front at x = {summary['runout_front_x_m']:.2f} m")
+    print(f"  force plot    {out / 'dam_force.png'}")
+    print(f"  deposit map   {out / 'deposit_map.png'}")
+    print(f"  snapshots     {out / 'snapshots'} ({len(summary['snapshots'])} JPEG)")
+    print(f"  summary       {out / 'summary.json'}")
+    print(f"  run folder    {run_dir} (forces.txt, dump.flow, dump.deposit, log.lammps, run.json)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
