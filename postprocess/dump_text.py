@@ -161,10 +161,21 @@ def _text_frames(path: Path) -> Iterator[Frame]:
                 if frames == 0:
                     raise DumpFormatError(f"{path}: empty file, no frames")
                 return
+            time = None
+            # LAMMPS writes UNITS (first frame, dump_modify units yes) and TIME
+            # (dump_modify time yes) ahead of TIMESTEP
+            if head.startswith(b"ITEM: UNITS"):
+                _line(source)
+                head = _line(source)
+            if head.startswith(b"ITEM: TIME") and not head.startswith(b"ITEM: TIMESTEP"):
+                try:
+                    time = float(_line(source))
+                except ValueError:
+                    raise DumpFormatError(f"{path}:{source.lineno}: bad time value") from None
+                head = _line(source)
             if not head.startswith(b"ITEM: TIMESTEP"):
                 raise DumpFormatError(f"{path}:{source.lineno}: expected 'ITEM: TIMESTEP', found "
                                       f"'{head.decode(errors='replace').strip()}'")
-            time = None
             step = _ints(source, "a timestep")
             if len(step) != 1:
                 raise DumpFormatError(f"{path}:{source.lineno}: expected one timestep value")

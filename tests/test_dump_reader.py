@@ -196,3 +196,15 @@ def test_missing_column_names_the_columns(tmp_path):
     path.write_text(frame_text(3, [(1, 1, 0.1, 0.2)]))
     with pytest.raises(KeyError, match="no column 'vx' in frame at step 3; columns are id, type, x, y"):
         read_last(path)["vx"]
+
+
+def test_lammps_dumps_with_time_and_units_items(out):
+    """LAMMPS writes ITEM: UNITS and ITEM: TIME ahead of ITEM: TIMESTEP (dump_modify time/units yes)."""
+    from workflows.deck_runner import run_deck
+    run_deck("tests/decks/dump_time.in", out)
+    assert (out / "dump.txt").read_text().startswith("ITEM: UNITS\nsi\nITEM: TIME\n")
+    for name in ("dump.txt", "dump.bin"):
+        frames = list(iter_frames(out / name))
+        assert [f.timestep for f in frames] == [0, 10, 20, 30]
+        assert [f.time for f in frames] == pytest.approx([0.0, 1e-3, 2e-3, 3e-3], abs=1e-15)
+        assert frames[-1].natoms == 20

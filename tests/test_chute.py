@@ -1,0 +1,116 @@
+"""decks/chute.in and decks/psm.in (study 001, sections 3.2-3.3): they run at tiny preset,
+write their force files, dumps and snapshots, keep the momentum budget, and refuse bad input."""
+
+import math
+
+import numpy as np
+import pytest
+
+from postprocess.dump import iter_frames
+from postprocess.forcefile import read_force_file
+from workflows.deck_runner import DeckError, run_deck
+
+CHUTE, PSM = "decks/chute.in", "decks/psm.in"
+DENSITY_CS6 = 3030.0
+G = 9.81
+
+
+@pytest.mark.parametrize("nprocs", [1, 2])
+def test_tiny_chute_with_dam_produces_forces_dump_and_snapshots(out, nprocs):
+    run = run_deck(CHUTE, out, {"dam": 1, "t_flow": 1.3}, nprocs)
+    forces = read_force_file(out / "forces.txt")
+    assert forces.columns == ["TimeStep", "time", "dam_fx", "dam_fy", "dam_fz"]
+    assert forces["time"][-1] == pytest.approx(1.3, abs=0.006)
+    assert forces["dam_fx"].max() > 0, "the flow must reach the dam"
+    frames = list(iter_frames(out / "dump.flow"))
+    assert len(frames) > 20 and all(f.natoms == 600 for f in frames)
+    deposit = list(iter_frames(out / "dump.deposit"))
+    assert len(deposit) == 1 and deposit[0].natoms == 600
+    snaps = sorted(out.glob("snap.*.jpg"))
+    assert len(snaps) == 6 and all(p.read_bytes()[:2] == b"\xff\xd8" for p in snaps)
+    assert run.record()["nprocs"] == nprocs
+
+
+def test_tiny_chute_without_dam_measures_the_end_wall(out):
+    run_deck(CHUTE, out, {"t_flow": 0.3})
+    forces = read_force_file(out / "forces.txt")
+    assert forces.columns == ["TimeStep", "time", "end_fx", "end_fy", "end_fz"]
+
+
+def momentum(frame):
+    m = 4.0 / 3.0 * math.pi * frame["radius"] ** 3 * DENSITY_CS6
+    return np.array([np.dot(m, frame[c]) for c in ("vx", "vy", "vz")]), m.sum()
+
+
+def test_dam_impulse_balances_the_momentum_the_avalanche_loses(out):
+    """Newton's second law for all balls, from release to the dam's peak force.
+
+    Gravity is -z, so in x the balls' momentum changes only through the walls:
+        P_x(t) - P_x(0) = - J_dam,x(0, t) + sum over the other walls of their impulse on the balls.
+    Left: momenta from the dump; right: impulses of the force files. Both are
+    sampled on the same force windows, so they agree to the time integration's
+    order (velocity Verlet against the window sums): within 1 % of J_dam.
+    """
+    run_deck(CHUTE, out, {"dam": 1, "t_flow": 1.3, "wall_log": 1, "frame_dt": 0.005})
+    dam = read_force_file(out / "forces.txt")
+    walls = read_force_file(out / "walls.txt")
+    window = dam["time"][1] - dam["time"][0]
+    frames = {round(f.time / window): f for f in iter_frames(out / "dump.flow")}
+    k_peak = int(np.argmax(dam["dam_fx"]))
+    t_peak = dam["time"][k_peak]
+    assert dam["dam_fx"][k_peak] > 1.0 and 0.8 < t_peak < 1.3
+    end_window = round(t_peak / window)
+    p0, _ = momentum(frames[0])
+    p1, mass = momentum(frames[end_window])
+    rows = slice(0, end_window)   # windows ending at or before the frame at t_peak
+    j_dam = window * dam["dam_fx"][rows].sum()
+    j_others = window * sum(walls[f"{w}_fx"][rows].sum() for w in ("bed", "sides", "back", "end"))
+    assert j_dam > 0.02 * abs(p1[0] - p0[0]) > 0
+    assert p1[0] - p0[0] == pytest.approx(-j_dam + j_others, abs=0.01 * j_dam)
+    # and in z, with gravity
+    j_dam_z = window * dam["dam_fz"][rows].sum()
+    j_others_z = window * sum(walls[f"{w}_fz"][rows].sum() for w in ("bed", "sides", "back", "end"))
+    gravity = -mass * G * (frames[end_window].time - frames[0].time)
+    assert p1[2] - p0[2] == pytest.approx(-j_dam_z + j_others_z + gravity, abs=0.01 * abs(gravity))
+
+
+def test_tiny_psm_writes_every_building_and_row(out):
+    run_deck(PSM, out, {"t_flow": 1.6})
+    forces = read_force_file(out / "forces.txt")
+    names = ["left", "middle", "right"] + [f"row{k}" for k in range(1, 8)]
+    assert forces.columns == ["TimeStep", "time"] + [f"{n}_{c}" for n in names for c in ("fx", "fy", "fz")]
+    rows_hit = [forces[f"row{k}_fx"].max() > 0 for k in range(1, 8)]
+    assert all(rows_hit), rows_hit
+    assert list(iter_frames(out / "dump.deposit"))[0].natoms == 600
+
+
+def test_tiny_psm_without_matrix_has_zero_row_forces(out):
+    run_deck(PSM, out, {"psm": 0, "t_flow": 1.0})
+    forces = read_force_file(out / "forces.txt")
+    assert all(np.all(forces[f"row{k}_{c}"] == 0) for k in range(1, 8) for c in ("fx", "fy", "fz"))
+
+
+@pytest.mark.parametrize("deck,variables,message", [
+    (CHUTE, {"preset": "huge"}, "chute: -var preset must be tiny, small or paper, got huge"),
+    (CHUTE, {"angle": -10}, "chute: -var angle must be between 0 and 90 degrees, got -10"),
+    (CHUTE, {"cs": "cs9"}, "chute: no case-study set decks/include/rotation/cs9.in (use cs5..cs8)"),
+    (CHUTE, {"dam": 2}, "chute: -var dam must be 0 or 1, got 2"),
+    (CHUTE, {"dam_thick": 0}, "chute: -var dam_thick must be > 0, got 0"),
+    (CHUTE, {"wall_kn_factor": 0}, "chute: t_flow, kn_factor, wall_kn_factor and dt_factor must be > 0"),
+    (CHUTE, {"cap_s": 1.55}, "chute: -var cap_s = 1.55 puts the fill"),
+    (CHUTE, {"cap_s": 0.01}, "chute: -var cap_s = 0.01 puts the fill"),
+    (CHUTE, {"cap_packing": 0.7}, "chute: only 594 of 600 balls fit in the fill; lower nballs or cap_packing"),
+    (CHUTE, {"cap_packing": 0.9}, "chute: -var cap_packing must be in (0, 0.74], got 0.9"),
+    (PSM, {"preset": "huge"}, "psm: -var preset must be tiny, small or paper, got huge"),
+    (PSM, {"angle": -5}, "psm: -var angle must be between 0 and 90 degrees, got -5"),
+    (PSM, {"cs": "cs0"}, "psm: no case-study set decks/include/rotation/cs0.in (use cs5..cs8)"),
+    (PSM, {"attack": 200}, "psm: -var attack must be between 20 and 160 degrees, got 200"),
+    (PSM, {"psm": 3}, "psm: -var psm must be 0 or 1, got 3"),
+    (PSM, {"psm_s0": 1.2}, "psm: -var psm_s0 = 1.2 m puts the matrix off the incline"),
+])
+def test_bad_input_stops_before_any_run(out, deck, variables, message):
+    with pytest.raises(DeckError) as err:
+        run_deck(deck, out, variables)
+    assert err.value.returncode == 2
+    assert f"ERROR: {message}" in err.value.output
+    assert "Setting up Verlet run" not in err.value.output
