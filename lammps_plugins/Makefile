@@ -10,7 +10,7 @@ VERSION := $(shell sed -n 's/^version = "\(.*\)"/\1/p' ../pyproject.toml)
 CXXFLAGS := -std=c++17 -O2 -fPIC -DLAMMPS_SMALLBIG -Wall -Wextra -Wno-unused-parameter \
             -I$(LMPINC) -I$(VENV)/include -I$(BUILD)
 
-PLUGINS := $(BUILD)/rotationretardplugin.so $(BUILD)/rotnepragerplugin.so
+PLUGINS := $(BUILD)/rotationretardplugin.so $(BUILD)/rotnepragerplugin.so $(BUILD)/waltonbraunplugin.so
 
 all: $(PLUGINS)
 
@@ -28,6 +28,11 @@ $(BUILD)/rotationretardplugin.so: $(ROTATION_RETARD_SRC) rotation_retard/*.h plu
 ROTNE_PRAGER_SRC := rotne_prager/fix_rotne_prager.cpp rotne_prager/rotne_prager_plugin.cpp
 $(BUILD)/rotnepragerplugin.so: $(ROTNE_PRAGER_SRC) rotne_prager/*.h plugin_api.h $(BUILD)/lammps_version.h
 	$(CXX) $(CXXFLAGS) -O3 -march=native -fno-math-errno -fopenmp-simd -shared -o $@.tmp $(ROTNE_PRAGER_SRC) && mv $@.tmp $@
+
+WALTON_BRAUN_SRC := walton_braun/pair_gran_walton_braun.cpp walton_braun/fix_wall_walton_braun.cpp \
+                    walton_braun/fix_peratom_store.cpp walton_braun/walton_braun_plugin.cpp
+$(BUILD)/waltonbraunplugin.so: $(WALTON_BRAUN_SRC) walton_braun/*.h plugin_api.h $(BUILD)/lammps_version.h
+	$(CXX) $(CXXFLAGS) -O3 -shared -o $@.tmp $(WALTON_BRAUN_SRC) && mv $@.tmp $@
 
 # The RPY kernels as a plain shared library, for tests against pygrpy (ctypes).
 $(BUILD)/librpykernel.so: rotne_prager/rpy_capi.cpp rotne_prager/*.h
