@@ -8,9 +8,9 @@ STAMP   := $(VENV)/.installed
 NP      ?= 2
 FASTPARSE := postprocess/_native/libgafastparse.so
 
-SWEEP   ?= workflows/sweeps/restitution.toml
+SWEEP   ?= workflows/sweeps/bidisperse_coarse.toml
 
-.PHONY: setup plugins test demo validate bench sweep clean
+.PHONY: setup plugins test demo validate bench bench-scenes sweep clean
 
 setup: $(STAMP) plugins
 
@@ -48,6 +48,11 @@ bench: setup
 	$(VPY) bench/bench_rotation_retard.py
 	$(VPY) bench/bench_dump_reader.py
 	$(VPY) bench/bench_rotne_prager.py
+
+# speed against error of the study scenes (an hour or more on 2 cores)
+bench-scenes: setup
+	$(VPY) bench/bench_scene_error.py --np $(NP)
+	$(VPY) bench/bench_bidisperse_error.py --np $(NP)
 
 clean:
 	$(MAKE) -C lammps_plugins clean

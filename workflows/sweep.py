@@ -150,13 +150,25 @@ def _analyse(run_dir: Path, analyses: list[dict]) -> dict:
 
             module, cls = ANALYSES[a["name"]].split(":")
             analysis = getattr(importlib.import_module(module), cls)(**a.get("params", {}))
-            files = sorted(run_dir.glob(a.get("files", "dump*")))
-            if not files:
-                raise FileNotFoundError(f"{run_dir}: no files match '{a.get('files', 'dump*')}'")
+            files = _files(run_dir, a.get("files", "dump*"))
             result = analysis.run(f for path in files for f in iter_frames(path)).results
         for key in a["keys"]:
             scalars[key] = result[key]
     return scalars
+
+
+def _files(run_dir: Path, pattern) -> list[Path]:
+    """A glob (sorted matches) or a list of names (in the order given: e.g. first and last frames)."""
+    if isinstance(pattern, list):
+        files = [run_dir / name for name in pattern]
+        missing = [str(p) for p in files if not p.exists()]
+        if missing:
+            raise FileNotFoundError(f"{run_dir}: missing {', '.join(missing)}")
+        return files
+    files = sorted(run_dir.glob(pattern))
+    if not files:
+        raise FileNotFoundError(f"{run_dir}: no files match '{pattern}'")
+    return files
 
 
 def run_point(deck: str, preset: str, point: dict, run_dir: str, analyses: list[dict], key: str) -> dict:

@@ -1,0 +1,89 @@
+"""Speed against error for study 003's bidisperse avalanche (ratio 3, v_s = 0.6).
+
+    python bench/bench_bidisperse_error.py [--preset small] [--np 2] [--seeds 3]
+
+Runs, in this run and on this machine: the loading stiffness k_L at the
+study's value (1.7e5 rho d_s^2 g) and /10 and /100, dt = t_c/10 and t_c/25,
+Walton-Braun against hooke with damping coeff_restitution 0.2, and the
+seeds 1..N at the cheapest Walton-Braun setting for the run-to-run scatter.
+Prints wall time, mu_global = H_cm/L_cm, its change against the stiffest,
+finest run, the scatter over seeds, and the deepest bed overlap of the
+deposit (the study keeps overlaps under 0.1 d_s). Results also go to
+out/bench/bidisperse_error.json.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+import numpy as np  # noqa: E402
+
+from postprocess.dump import read_last  # noqa: E402
+from postprocess.runout import Runout  # noqa: E402
+from workflows.deck_runner import run_deck  # noqa: E402
+
+DECK = "decks/bidisperse.in"
+POINT = {"ratio": 3, "vs": 0.6}
+
+
+def deepest_bed_overlap(frame) -> float:
+    th = math.radians(30)
+    gap = np.minimum(frame["y"], frame["x"] * math.sin(th) + frame["y"] * math.cos(th)) - frame["radius"]
+    return float(max(0.0, -gap.min()))
+
+
+def measure(preset: str, nprocs: int, out_root: Path, **variables) -> dict:
+    name = "_".join(f"{k}{v}" for k, v in sorted(variables.items()))
+    out = out_root / name
+    start = time.perf_counter()
+    run_deck(DECK, out, {**POINT, "preset": preset, **variables}, nprocs=nprocs, timeout=7200)
+    wall = time.perf_counter() - start
+    initial, final = read_last(out / "dump.initial"), read_last(out / "dump.final")
+    mu = Runout(flow_axis="x", vertical_axis="y").run([initial, final]).results.mu_global
+    return {**variables, "wall_s": wall, "mu_global": mu, "bed_overlap_final": deepest_bed_overlap(final),
+            "t_end": final.time}
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--preset", default="small", choices=["tiny", "small", "paper"])
+    parser.add_argument("--np", type=int, default=2)
+    parser.add_argument("--seeds", type=int, default=3)
+    parser.add_argument("--out", type=Path, default=ROOT / "out" / "bench" / "bidisperse_error")
+    args = parser.parse_args(argv)
+    plan = [dict(kL=1, dt_factor=25), dict(kL=1, dt_factor=10), dict(kL=0.1, dt_factor=25),
+            dict(kL=0.1, dt_factor=10), dict(kL=0.01, dt_factor=10),
+            dict(kL=0.1, dt_factor=10, contact="hooke")]
+    plan += [dict(kL=0.1, dt_factor=10, seed=s) for s in range(2, args.seeds + 1)]
+    rows = []
+    for variables in plan:
+        rows.append(measure(args.preset, args.np, args.out, **variables))
+        print(f"  {variables}: {rows[-1]['wall_s']:.1f} s, mu {rows[-1]['mu_global']:.4f}", flush=True)
+    ref = rows[0]
+    seeds = [r["mu_global"] for r in rows if r.get("kL") == 0.1 and r.get("dt_factor") == 10
+             and r.get("contact", "walton_braun") == "walton_braun"]
+    scatter = float(np.std(seeds, ddof=1)) if len(seeds) > 1 else math.nan
+    print(f"\nbidisperse ratio 3, v_s 0.6, {args.preset} preset, {args.np} ranks; reference = first row; "
+          f"seed scatter (std of mu over {len(seeds)} seeds at k_L/10, t_c/10) = {scatter:.4f}")
+    print("| contact | k_L factor | dt = t_c / | seed | wall [s] | speed-up | mu | d mu | d mu / scatter | bed overlap / d_s |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    for r in rows:
+        d = r["mu_global"] - ref["mu_global"]
+        print(f"| {r.get('contact', 'walton_braun')} | {r['kL']:g} | {r['dt_factor']} | {r.get('seed', 1)} "
+              f"| {r['wall_s']:.1f} | {ref['wall_s'] / r['wall_s']:.2f} | {r['mu_global']:.4f} | {d:+.4f} "
+              f"| {d / scatter:+.2f} | {r['bed_overlap_final']:.3f} |")
+    args.out.mkdir(parents=True, exist_ok=True)
+    (args.out.parent / "bidisperse_error.json").write_text(json.dumps({"rows": rows, "scatter": scatter}, indent=2))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,60 @@
+"""decks/bidisperse.in (study 003): runs at tiny preset serial and on two ranks, its
+deposit sits on the bed, mass is conserved, and bad input stops before any run."""
+
+import math
+
+import numpy as np
+import pytest
+
+from postprocess.dump import iter_frames, read_last
+from postprocess.runout import Runout
+from workflows.deck_runner import DeckError, run_deck
+
+DECK = "decks/bidisperse.in"
+TAN30 = math.tan(math.radians(30))
+
+
+def bed_gap(frame):
+    """Distance from each disc's edge to the nearer bed plane (negative: overlap)."""
+    x, y, r = frame["x"], frame["y"], frame["radius"]
+    floor = y
+    incline = x * math.sin(math.radians(30)) + y * math.cos(math.radians(30))
+    return np.minimum(floor, incline) - r
+
+
+@pytest.mark.parametrize("nprocs", [1, 2])
+def test_tiny_bidisperse_runs_and_flows(out, nprocs):
+    run = run_deck(DECK, out, {"ratio": 3, "vs": 0.6}, nprocs)
+    initial, final = read_last(out / "dump.initial"), read_last(out / "dump.final")
+    n_large, n_small = round(0.4 * 25), round(0.6 * 25 * 9)
+    assert initial.natoms == final.natoms == n_large + n_small
+    assert np.sum(final["type"] == 2) == n_small
+    # the deposit rests on the bed, not through it, with wall overlaps under the
+    # study's bound of 10 % of d_s (tiny's k_L / 10 gives 2-7 %)
+    assert bed_gap(initial).min() > -0.1 and bed_gap(final).min() > -0.1
+    assert np.sum(bed_gap(initial) < 0.05) > 5
+    runout = Runout(flow_axis="x", vertical_axis="y").run([initial, final]).results
+    assert runout.L_cm > 50 and 0 < runout.mu_global < 1
+    frames = list(iter_frames(out / "dump.flow"))
+    assert len(frames) == 12 and frames[-1].time == pytest.approx(55, abs=0.05)   # every t* = 5
+    energy = np.loadtxt(out / "energy.txt")
+    assert energy[:, 2].max() > 0.01 and energy[-1, 1] == pytest.approx(60, abs=0.5)
+    assert run.record()["nprocs"] == nprocs
+
+
+@pytest.mark.parametrize("variables,message", [
+    ({"preset": "huge"}, "bidisperse: -var preset must be tiny, small or paper, got huge"),
+    ({"ratio": 0.5}, "bidisperse: -var ratio (d_l/d_s) must be >= 1, got 0.5"),
+    ({"vs": 1.5}, "bidisperse: -var vs must be in [0, 1], got 1.5"),
+    ({"init": "layered"}, "bidisperse: -var init must be mixed, small_bottom or small_top, got layered"),
+    ({"contact": "hertz"}, "bidisperse: -var contact must be walton_braun or hooke, got hertz"),
+    ({"area": 0}, "bidisperse: area, travel and box_len must be > 0"),
+    ({"kL": -1}, "bidisperse: kL, dt_factor and t_end must be > 0"),
+    ({"box_len": 1}, "discs fit in the fill box; raise box_len"),
+])
+def test_bad_input_stops_before_any_run(out, variables, message):
+    with pytest.raises(DeckError) as err:
+        run_deck(DECK, out, variables)
+    assert err.value.returncode == 2
+    assert f"ERROR: {message}" in err.value.output or message in err.value.output
+    assert "Setting up Verlet run" not in err.value.output
