@@ -137,3 +137,28 @@ def test_impact_analysis_of_force_files_in_a_sweep(tmp_path):
     row = index(out)[0]
     # the heap settles against the plate: the largest 1-ms mean is at least its weight component
     assert float(row["peak_normal"]) >= 0.98 * float(row["weight_component"])
+
+
+def test_four_point_bidisperse_sweep_indexes_mu_and_gini(tmp_path):
+    """Study 003's scene through the sweep: mu = H_cm/L_cm and the Gini of each deposit."""
+    spec = tmp_path / "bd.toml"
+    spec.write_text('name = "bd"\ndeck = "decks/bidisperse.in"\npreset = "tiny"\n'
+                    '[fixed]\nt_end = 30\n[grid]\nratio = [2, 3]\nvs = [0.0, 0.5]\n'
+                    '[[analyses]]\nname = "runout"\nfiles = ["dump.initial", "dump.final"]\n'
+                    'params = { vertical_axis = "y" }\nkeys = ["mu_global", "L_cm"]\n'
+                    '[[analyses]]\nname = "segregation"\nfiles = ["dump.final"]\nkeys = ["gini_small"]\n'
+                    '[[plots]]\nx = "vs"\ny = "mu_global"\ngroup = "ratio"\nfile = "mu.png"\n')
+    out = tmp_path / "out"
+    assert main([str(spec), "--out", str(out), "--jobs", "2"]) == 0
+    rows = index(out)
+    assert [r["status"] for r in rows] == ["ok"] * 4
+    assert all(0 < float(r["mu_global"]) < 1 and float(r["L_cm"]) > 50 for r in rows)
+    mixed = [r for r in rows if float(r["vs"]) == 0.5]
+    assert len(mixed) == 2 and all(-1 < float(r["gini_small"]) < 1 for r in mixed)
+    assert (out / "mu.png").exists()
+
+
+@pytest.mark.parametrize("spec", sorted((ROOT / "workflows" / "sweeps").glob("*.toml")))
+def test_shipped_specs_parse(spec):
+    from workflows.sweep import Spec
+    assert len(Spec(spec).points) > 0
