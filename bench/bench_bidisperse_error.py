@@ -6,7 +6,7 @@ Runs, in this run and on this machine: the loading stiffness k_L at the
 study's value (1.7e5 rho d_s^2 g) and /10 and /100, dt = t_c/10 and t_c/25,
 Walton-Braun against hooke with damping coeff_restitution 0.2, and the
 seeds 1..N at the cheapest Walton-Braun setting for the run-to-run scatter.
-Prints wall time, mu_global = H_cm/L_cm, its change against the stiffest,
+Prints wall time (the deck's own, from run.json), mu_global = H_cm/L_cm, its change against the stiffest,
 finest run, the scatter over seeds, and the deepest bed overlap of the
 deposit (the study keeps overlaps under 0.1 d_s). Results also go to
 out/bench/bidisperse_error.json.
@@ -18,7 +18,6 @@ import argparse
 import json
 import math
 import sys
-import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -28,7 +27,7 @@ import numpy as np  # noqa: E402
 
 from postprocess.dump import read_last  # noqa: E402
 from postprocess.runout import Runout  # noqa: E402
-from workflows.deck_runner import run_deck  # noqa: E402
+from workflows.deck_runner import DeckError, run_deck  # noqa: E402
 
 DECK = "decks/bidisperse.in"
 POINT = {"ratio": 3, "vs": 0.6}
@@ -40,12 +39,17 @@ def deepest_bed_overlap(frame) -> float:
     return float(max(0.0, -gap.min()))
 
 
-def measure(preset: str, nprocs: int, out_root: Path, **variables) -> dict:
+def measure(preset: str, nprocs: int, out_root: Path, reuse: bool = False, **variables) -> dict:
+    """One run; its wall time is the deck's own (run.json). A run that fails is a row too."""
     name = "_".join(f"{k}{v}" for k, v in sorted(variables.items()))
     out = out_root / name
-    start = time.perf_counter()
-    run_deck(DECK, out, {**POINT, "preset": preset, **variables}, nprocs=nprocs, timeout=7200)
-    wall = time.perf_counter() - start
+    if not (reuse and (out / "run.json").is_file()):
+        try:
+            run_deck(DECK, out, {**POINT, "preset": preset, **variables}, nprocs=nprocs, timeout=7200)
+        except DeckError as error:
+            reason = next((l for l in reversed(error.output.splitlines()) if l.startswith("ERROR")), "failed")
+            return {**variables, "failed": reason}
+    wall = float(json.loads((out / "run.json").read_text())["wall_s"])
     initial, final = read_last(out / "dump.initial"), read_last(out / "dump.final")
     mu = Runout(flow_axis="x", vertical_axis="y").run([initial, final]).results.mu_global
     return {**variables, "wall_s": wall, "mu_global": mu, "bed_overlap_final": deepest_bed_overlap(final),
@@ -58,6 +62,7 @@ def main(argv=None) -> int:
     parser.add_argument("--np", type=int, default=2)
     parser.add_argument("--seeds", type=int, default=3)
     parser.add_argument("--out", type=Path, default=ROOT / "out" / "bench" / "bidisperse_error")
+    parser.add_argument("--reuse", action="store_true", help="report runs already in --out instead of rerunning them")
     args = parser.parse_args(argv)
     plan = [dict(kL=1, dt_factor=25), dict(kL=1, dt_factor=10), dict(kL=0.1, dt_factor=25),
             dict(kL=0.1, dt_factor=10), dict(kL=0.01, dt_factor=10),
@@ -65,10 +70,11 @@ def main(argv=None) -> int:
     plan += [dict(kL=0.1, dt_factor=10, seed=s) for s in range(2, args.seeds + 1)]
     rows = []
     for variables in plan:
-        rows.append(measure(args.preset, args.np, args.out, **variables))
-        print(f"  {variables}: {rows[-1]['wall_s']:.1f} s, mu {rows[-1]['mu_global']:.4f}", flush=True)
-    ref = rows[0]
-    seeds = [r["mu_global"] for r in rows if r.get("kL") == 0.1 and r.get("dt_factor") == 10
+        rows.append(measure(args.preset, args.np, args.out, args.reuse, **variables))
+        print(f"  {variables}: {rows[-1].get('wall_s', rows[-1].get('failed'))}", flush=True)
+    ok = [r for r in rows if "failed" not in r]
+    ref = ok[0]
+    seeds = [r["mu_global"] for r in ok if r.get("kL") == 0.1 and r.get("dt_factor") == 10
              and r.get("contact", "walton_braun") == "walton_braun"]
     scatter = float(np.std(seeds, ddof=1)) if len(seeds) > 1 else math.nan
     print(f"\nbidisperse ratio 3, v_s 0.6, {args.preset} preset, {args.np} ranks; reference = first row; "
@@ -76,6 +82,10 @@ def main(argv=None) -> int:
     print("| contact | k_L factor | dt = t_c / | seed | wall [s] | speed-up | mu | d mu | d mu / scatter | bed overlap / d_s |")
     print("|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
+        if "failed" in r:
+            print(f"| {r.get('contact', 'walton_braun')} | {r['kL']:g} | {r['dt_factor']} | {r.get('seed', 1)} "
+                  f"| failed: {r['failed']} |")
+            continue
         d = r["mu_global"] - ref["mu_global"]
         print(f"| {r.get('contact', 'walton_braun')} | {r['kL']:g} | {r['dt_factor']} | {r.get('seed', 1)} "
               f"| {r['wall_s']:.1f} | {ref['wall_s'] / r['wall_s']:.2f} | {r['mu_global']:.4f} | {d:+.4f} "

@@ -2,7 +2,7 @@
 
 For the channel at 55 deg (CS4) and the chute with its dam (CS6), vary the
 contact stiffness (kn_factor) and the time step (dt = t_c / dt_factor), and
-report each run's wall time against the change in peak normal force, time of
+report each run's wall time (the deck's own, from run.json) against the change in peak normal force, time of
 peak and runout, relative to the stiffest, finest run of the same table -
 all measured in this run, on this machine:
 
@@ -34,7 +34,7 @@ import numpy as np  # noqa: E402
 from postprocess.dump import read_last  # noqa: E402
 from postprocess.forcefile import read_force_file  # noqa: E402
 from postprocess.impact import decompose  # noqa: E402
-from workflows.deck_runner import run_deck  # noqa: E402
+from workflows.deck_runner import DeckError, run_deck  # noqa: E402
 
 SCENES = {
     "chute": {
@@ -57,21 +57,28 @@ SCENES = {
 DT_FACTORS = [50, 20, 10]
 
 
-def measure(scene: str, preset: str, kn: float, dt_factor: int, nprocs: int, out_root: Path) -> dict:
+def measure(scene: str, preset: str, kn: float, dt_factor: int, nprocs: int, out_root: Path,
+            reuse: bool = False) -> dict:
+    """One run; its wall time is the deck's own (run.json). A run that fails is a row too."""
     spec = SCENES[scene]
     out = out_root / scene / f"kn{kn:g}_dt{dt_factor}"
     variables = {**spec["fixed"], "preset": preset, "kn_factor": kn, "dt_factor": dt_factor, "lost": "warn"}
-    start = time.perf_counter()
-    run = run_deck(spec["deck"], out, variables, nprocs=nprocs, timeout=3600)
-    wall = time.perf_counter() - start
+    row = {"kn_factor": kn, "dt_factor": dt_factor}
+    if not (reuse and (out / "run.json").is_file()):
+        try:
+            output = run_deck(spec["deck"], out, variables, nprocs=nprocs, timeout=3600).output
+        except DeckError as error:
+            reason = next((l for l in reversed(error.output.splitlines()) if l.startswith("ERROR")), "failed")
+            return {**row, "failed": reason}
+        (out / "lost_warnings.txt").write_text(str(output.count("WARNING: Lost atoms")))
+    record = json.loads((out / "run.json").read_text())
     table = read_force_file(out / "forces.txt")
     force = np.column_stack([table[c] for c in spec["force"]])
     fn, _ = decompose(force, spec["normal"](spec["fixed"]["angle"]))
     k = int(np.argmax(fn))
     last = read_last(out / "dump.flow")
-    lost = run.output.count("WARNING: Lost atoms")
-    row = {"kn_factor": kn, "dt_factor": dt_factor, "wall_s": wall, "peak_normal": float(fn[k]),
-           "time_of_peak": float(table["time"][k]), "natoms_end": int(last.natoms), "lost_warnings": lost}
+    row.update(wall_s=float(record["wall_s"]), peak_normal=float(fn[k]),
+               time_of_peak=float(table["time"][k]), natoms_end=int(last.natoms))
     if spec["runout"]:
         row["runout"] = float(np.percentile(last["x"], 99))
     return row
@@ -83,6 +90,9 @@ def relative(rows: list[dict], has_runout: bool) -> list[str]:
              + (" runout [m] | d runout |" if has_runout else "") + " balls at end |",
              "|---|---|---|---|---|---|---|---|" + ("---|---|" if has_runout else "") + "---|"]
     for r in rows:
+        if "failed" in r:
+            lines.append(f"| {r['kn_factor']:g} | {r['dt_factor']} | failed: {r['failed']} |")
+            continue
         line = (f"| {r['kn_factor']:g} | {r['dt_factor']} | {r['wall_s']:.1f} | {ref['wall_s'] / r['wall_s']:.2f} "
                 f"| {r['peak_normal']:.3g} | {100 * (r['peak_normal'] / ref['peak_normal'] - 1):+.1f} % "
                 f"| {r['time_of_peak']:.3f} | {r['time_of_peak'] - ref['time_of_peak']:+.3f} s |")
@@ -99,6 +109,7 @@ def main(argv=None) -> int:
     parser.add_argument("--preset", default="small", choices=["tiny", "small"])
     parser.add_argument("--np", type=int, default=2)
     parser.add_argument("--out", type=Path, default=ROOT / "out" / "bench" / "scene_error")
+    parser.add_argument("--reuse", action="store_true", help="report runs already in --out instead of rerunning them")
     args = parser.parse_args(argv)
     scenes = sorted(SCENES) if args.scene == "all" else [args.scene]
     for scene in scenes:
@@ -107,8 +118,9 @@ def main(argv=None) -> int:
         plan = [(stiff, f) for f in DT_FACTORS] + [(kn, DT_FACTORS[-1]) for kn in spec["kn"][1:]]
         rows = []
         for kn, dt_factor in plan:
-            rows.append(measure(scene, args.preset, kn, dt_factor, args.np, args.out))
-            print(f"  {scene}: kn x {kn:g}, dt = t_c/{dt_factor}: {rows[-1]['wall_s']:.1f} s", flush=True)
+            rows.append(measure(scene, args.preset, kn, dt_factor, args.np, args.out, args.reuse))
+            print(f"  {scene}: kn x {kn:g}, dt = t_c/{dt_factor}: "
+                  f"{rows[-1].get('wall_s', rows[-1].get('failed'))}", flush=True)
         args.out.mkdir(parents=True, exist_ok=True)
         (args.out / f"{scene}.json").write_text(json.dumps(rows, indent=2))
         print(f"\n{scene} ({spec['deck']}, {args.preset} preset, {args.np} ranks, "
