@@ -82,6 +82,13 @@ def test_tiny_psm_writes_every_building_and_row(out):
     rows_hit = [forces[f"row{k}_fx"].max() > 0 for k in range(1, 8)]
     assert all(rows_hit), rows_hit
     assert list(iter_frames(out / "dump.deposit"))[0].natoms == 600
+    # the report reads the same files: peaks are the force files' own maxima
+    from workflows.psm_report import summarise
+    summary = summarise(out)
+    assert summary["rows"]["row1"] == pytest.approx(
+        np.linalg.norm(np.column_stack([forces[f"row1_f{c}"] for c in "xyz"]), axis=1).max())
+    assert summary["buildings"]["left"]["peak_normal"] == pytest.approx(forces["left_fx"].max())
+    assert 0 < summary["lateral_spread"] < 1.6
 
 
 def test_tiny_psm_without_matrix_has_zero_row_forces(out):
