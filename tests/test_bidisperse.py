@@ -58,3 +58,13 @@ def test_bad_input_stops_before_any_run(out, variables, message):
     assert err.value.returncode == 2
     assert f"ERROR: {message}" in err.value.output or message in err.value.output
     assert "Setting up Verlet run" not in err.value.output
+
+
+def test_small_bottom_deposit_has_the_small_discs_below(out):
+    """init small_bottom (study 003, Appendix): the settled deposit keeps the small discs low."""
+    run_deck(DECK, out, {"ratio": 5, "vs": 0.2, "init": "small_bottom", "t_end": 5})
+    deposit = read_last(out / "dump.initial")
+    th = math.radians(30)
+    height = deposit["x"] * math.sin(th) + deposit["y"] * math.cos(th)
+    small, large = height[deposit["type"] == 2], height[deposit["type"] == 1]
+    assert small.mean() < 0.5 * large.mean()
