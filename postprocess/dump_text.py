@@ -180,12 +180,6 @@ def _text_frames(path: Path) -> Iterator[Frame]:
             if len(step) != 1:
                 raise DumpFormatError(f"{path}:{source.lineno}: expected one timestep value")
             item = _expect(source, b"ITEM:")
-            if item.startswith(b"ITEM: TIME"):
-                try:
-                    time = float(_line(source))
-                except ValueError:
-                    raise DumpFormatError(f"{path}:{source.lineno}: bad time value") from None
-                item = _line(source)
             if not item.startswith(b"ITEM: NUMBER OF ATOMS"):
                 raise DumpFormatError(f"{path}:{source.lineno}: expected 'ITEM: NUMBER OF ATOMS'")
             natoms = _ints(source, "the number of atoms")
