@@ -57,6 +57,25 @@ class _Frames:
         bar.close()
 
 
+def _body_gap(text):
+    """--body-gap: a number >= 0, or 'none' (every particle counts)."""
+    if text.lower() == "none":
+        return None
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be a number >= 0 or 'none', got '{text}'") from None
+    if not value >= 0:
+        raise argparse.ArgumentTypeError(f"must be a number >= 0 or 'none', got '{text}'")
+    return value
+
+
+def _add_body_gap(p):
+    p.add_argument("--body-gap", type=_body_gap, default=0.5,
+                   help="the deposit's main body links particles whose surface gap is at most this "
+                        "times the smaller diameter; 'none' keeps every particle (default 0.5)")
+
+
 def _add_outputs(p, csv=True, plot=True):
     p.add_argument("--json", required=True, type=Path, help="results as JSON")
     if csv:
@@ -83,6 +102,7 @@ def _parser():
     runout.add_argument("--stop-ratio", type=float, default=1e-4)
     runout.add_argument("--frames", type=int, nargs=2, default=[0, -1], metavar=("FIRST", "LAST"),
                         help="frame indices compared for H_cm and L_cm (default 0 -1)")
+    _add_body_gap(runout)
     _add_outputs(runout)
 
     impact = sub.add_parser("impact", help="normal and shear impact force (study 001, eq. 4)")
@@ -107,6 +127,7 @@ def _parser():
     pack.add_argument("--threshold", type=float, default=None, help="radius splitting small/large")
     pack.add_argument("--basal-compactness", default="0.78",
                       help="C of eq. 4.1: a number or 'measured' (default 0.78, the study's)")
+    _add_body_gap(pack)
     _add_outputs(pack, plot=False)
 
     fronts = sub.add_parser("fronts", help="front line, heads, wavelength, internal flow (study 000)")
@@ -174,7 +195,7 @@ def _packing(args):
             raise UsageError(f"postprocess packing: --basal-compactness must be a number or "
                              f"'measured', got '{c}'") from None
     analysis = Packing(flow_axis=args.flow_axis, normal_axis=args.normal_axis,
-                       threshold=args.threshold, basal_compactness=c)
+                       threshold=args.threshold, basal_compactness=c, body_gap=args.body_gap)
     frames = _Frames(args.files)
     _guarded(frames, lambda: analysis.run(frames))
     r = analysis.results
@@ -213,7 +234,7 @@ def _runout(args):
 
     analysis = Runout(flow_axis=args.flow_axis, vertical_axis=args.vertical_axis, g=args.g,
                       base_level=args.base_level, dt=args.dt, density=args.density,
-                      stop_ratio=args.stop_ratio, frames=args.frames)
+                      stop_ratio=args.stop_ratio, frames=args.frames, body_gap=args.body_gap)
     frames = _Frames(args.files)
     _guarded(frames, lambda: analysis.run(frames))
     r = analysis.results
@@ -221,6 +242,9 @@ def _runout(args):
            zip(r["time"], r["front_series"], r["ek_over_ep_initial"]),
            lambda path: deposit_map(frames.last, args.flow_axis, r["vertical_axis"], path))
     print(f"mu_global = {r['mu_global']:.6g} (H_cm = {r['H_cm']:.6g}, L_cm = {r['L_cm']:.6g})")
+    if r["mu_body"] is not None:
+        print(f"mu_body = {r['mu_body']:.6g} ({r['body_count']} in the main body, "
+              f"{r['runaway_count']} rolled away)")
 
 
 def _impact(args):

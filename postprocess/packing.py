@@ -15,7 +15,9 @@
   compactness C (0.78 in the study; ``basal_compactness='measured'`` uses the
   measured compactness of those beads). A small bead belongs to the basal
   layer when no large bead lies below it within its column (|dx| < r_l + r_s);
-  L is the span between the rear and front percentiles along the flow.
+  L is the span between the rear and front percentiles along the flow of the
+  deposit's main body (postprocess/deposit.py), so that, as in the study,
+  discs that rolled away on their own count neither in L nor in the layer.
 * Mean angular velocity of those basal small beads (|omega|, when the dump has
   omega columns).
 """
@@ -28,6 +30,7 @@ import numpy as np
 from scipy.spatial import ConvexHull, QhullError
 
 from postprocess.analysis import Analysis
+from postprocess.deposit import main_body
 from postprocess.runout import frame_dimension
 from postprocess.segregation import Segregation
 
@@ -119,13 +122,14 @@ class Packing(Analysis):
     Parameters: ``flow_axis`` (x), ``normal_axis`` (y in 2-D dumps, z in 3-D),
     ``threshold`` (radius splitting small from large; default automatic),
     ``basal_compactness`` (C of eq. 4.1: a number, default 0.78, or
-    ``'measured'``), ``front_percentile``/``rear_percentile`` (99/1, for L).
+    ``'measured'``), ``front_percentile``/``rear_percentile`` (99/1, for L),
+    ``body_gap`` (link gap of the main body, default 0.5; None: every particle).
     """
 
     name = "packing"
 
     def __init__(self, flow_axis="x", normal_axis=None, threshold=None, basal_compactness=0.78,
-                 front_percentile=99.0, rear_percentile=1.0):
+                 front_percentile=99.0, rear_percentile=1.0, body_gap=0.5):
         if flow_axis not in ("x", "y", "z"):
             raise ValueError(f"flow_axis must be one of x, y, z, got {flow_axis!r}")
         if normal_axis is not None and (normal_axis not in ("x", "y", "z") or normal_axis == flow_axis):
@@ -134,9 +138,11 @@ class Packing(Analysis):
             raise ValueError(f"basal_compactness must be in (0, 1] or 'measured', got {basal_compactness!r}")
         if not 0.0 <= rear_percentile < front_percentile <= 100.0:
             raise ValueError("need 0 <= rear_percentile < front_percentile <= 100")
+        if body_gap is not None and not body_gap >= 0:
+            raise ValueError(f"body_gap must be >= 0 or None, got {body_gap!r}")
         super().__init__(flow_axis=flow_axis, normal_axis=normal_axis, threshold=threshold,
                          basal_compactness=basal_compactness, front_percentile=front_percentile,
-                         rear_percentile=rear_percentile)
+                         rear_percentile=rear_percentile, body_gap=body_gap)
 
     def _prepare(self):
         self._frames = []
@@ -158,10 +164,12 @@ class Packing(Analysis):
         if threshold is not None:
             small = radius < threshold
             flow, height = frame[self.flow_axis], frame[normal]
+            body = (np.ones(len(radius), bool) if self.body_gap is None
+                    else main_body(points, radius, own, self.body_gap))
             basal = basal_small(flow, height, radius, small)
-            front, rear = np.percentile(flow, [self.front_percentile, self.rear_percentile])
+            front, rear = np.percentile(flow[body], [self.front_percentile, self.rear_percentile])
             length = float(front - rear)
-            keep = basal & (flow >= rear) & (flow <= front)
+            keep = basal & body & (flow >= rear) & (flow <= front)
             if self.basal_compactness == "measured":
                 measured = c[keep & bounded]
                 cc = float(np.mean(measured)) if measured.size else math.nan
@@ -171,6 +179,7 @@ class Packing(Analysis):
             result.update({
                 "threshold": threshold,
                 "basal_count": int(keep.sum()),
+                "runaway_count": int((~body).sum()),
                 "deposit_length": length,
                 "basal_compactness": cc,
                 # eq. 4.1 (2-D); in 3-D the same sum spread over L is a per-width measure

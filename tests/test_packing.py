@@ -78,3 +78,16 @@ def test_basal_layer_thickness_eq_4_1():
 def test_packing_refuses_bad_parameters():
     with pytest.raises(ValueError, match="basal_compactness must be in \\(0, 1\\] or 'measured'"):
         Packing(basal_compactness=1.5)
+
+
+def test_discs_that_rolled_away_count_neither_in_L_nor_in_the_layer():
+    # the eq. 4.1 deposit plus two small discs rolled far downstream
+    xs = np.r_[np.arange(40.0), 300.0, 500.0]
+    lx = np.arange(1.0, 39.0, 4.0)
+    f = frame(x=np.r_[xs, lx], y=np.r_[np.full(42, 0.5), np.full(len(lx), 3.0)],
+              z=np.zeros(42 + len(lx)), radius=np.r_[np.full(42, 0.5), np.full(len(lx), 2.0)])
+    res = Packing(front_percentile=100, rear_percentile=0).run([f]).results
+    assert (res.basal_count, res.runaway_count) == (40, 2)
+    assert res.deposit_length == pytest.approx(39.0)
+    every = Packing(front_percentile=100, rear_percentile=0, body_gap=None).run([f]).results
+    assert every.deposit_length == pytest.approx(500.0) and every.basal_count == 42

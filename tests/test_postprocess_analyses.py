@@ -162,3 +162,21 @@ def test_segregation_refuses_a_monodisperse_frame():
     f = frame(0, x=[0, 1, 2], y=[0, 1, 2], z=[0, 0, 0], radius=[1, 1, 1])
     with pytest.raises(ValueError, match="all particles have the same radius"):
         Segregation().run([f])
+
+
+def test_mu_body_leaves_out_the_discs_that_rolled_away():
+    # four touching discs slide as a block by (dx, dh) = (8, -2); two discs roll 100 on
+    r = np.full(6, 0.5)
+    x0 = np.array([0.0, 1.0, 2.0, 3.0, 4.0, 5.0])
+    first = frame(0, id=np.arange(1, 7), x=x0, y=np.full(6, 2.5), z=np.zeros(6), radius=r)
+    middle = frame(1, id=np.arange(1, 7), x=x0 + 4, y=np.full(6, 1.5), z=np.zeros(6), radius=r)
+    x1 = np.r_[x0[:4] + 8, 200.0, 300.0]
+    last = frame(2, id=np.arange(1, 7), x=x1, y=np.full(6, 0.5), z=np.zeros(6), radius=r)
+    res = Runout(g=1.0).run([first, middle, last]).results
+    assert res.mu_body == pytest.approx(2 / 8)
+    assert (res.body_count, res.runaway_count) == (4, 2)
+    assert res.mu_global == pytest.approx(2 / (np.mean(x1) - np.mean(x0)))
+    # frame indices pick the snapshots too: first against the middle frame, all linked
+    res = Runout(g=1.0, frames=(0, -2)).run([first, middle, last]).results
+    assert res.mu_body == pytest.approx(1 / 4) and res.runaway_count == 0
+    assert Runout(g=1.0, body_gap=None).run([first, last]).results.mu_body is None

@@ -128,12 +128,14 @@ def bad_cases(tmp):
         ("missing output folder", ["runout", str(good), "--json", str(tmp / "no" / "out.json")],
          "out.json: its folder does not exist"),
         ("bad parameter", ["runout", str(good), "--g", "-1"] + out, "g, dt, stop_ratio and density must be > 0"),
+        ("bad body gap", ["runout", str(good), "--body-gap", "-0.1"] + out,
+         "--body-gap: must be a number >= 0 or 'none', got '-0.1'"),
     ]
 
 
 
 
-@pytest.mark.parametrize("index", range(17))
+@pytest.mark.parametrize("index", range(18))
 def test_bad_input_exits_2_with_one_line_and_no_output(tmp_path, capsys, index):
     name, argv, message = bad_cases(tmp_path)[index]
     assert main(argv) == 2, name

@@ -156,6 +156,16 @@ def test_four_point_bidisperse_sweep_indexes_mu_and_gini(tmp_path):
     mixed = [r for r in rows if float(r["vs"]) == 0.5]
     assert len(mixed) == 2 and all(-1 < float(r["gini_small"]) < 1 for r in mixed)
     assert (out / "mu.png").exists()
+    # --reanalyse: a key added to the analysis is filled in from the runs' files, no deck run
+    spec.write_text(spec.read_text().replace('keys = ["mu_global", "L_cm"]',
+                                             'keys = ["mu_global", "L_cm", "mu_body", "runaway_count"]'))
+    assert main([str(spec), "--out", str(out), "--reanalyse"]) == 0
+    again = index(out)
+    assert [r["mu_global"] for r in again] == [r["mu_global"] for r in rows]
+    for r in again:
+        assert 0 < float(r["mu_body"]) < 1 and int(r["runaway_count"]) >= 0
+        starts = (out / "runs" / r["key"] / "attempts.log").read_text().count(" start")
+        assert starts == 1, r["key"]
 
 
 @pytest.mark.parametrize("spec", sorted((ROOT / "workflows" / "sweeps").glob("*.toml")))

@@ -15,7 +15,9 @@ finished runs and redoes the half-finished ones. A failed run leaves
 ``failed.json`` with its log tail and does not stop the others (it is tried
 again next time). ``OUT/index.csv`` is rebuilt from the products after every
 sweep: one row per state point with its variables, the analyses' scalars,
-``wall_s`` and ``status``.
+``wall_s`` and ``status``. ``--reanalyse`` runs the spec's analyses again on
+the finished runs' files (after an analysis gained a key) without running
+the deck again.
 """
 
 from __future__ import annotations
@@ -200,6 +202,20 @@ def run_point(deck: str, preset: str, point: dict, run_dir: str, analyses: list[
     return record
 
 
+def reanalyse(spec: Spec, out: Path) -> int:
+    """Analyse the finished runs again with the spec's analyses; returns how many were redone."""
+    done = 0
+    for point in spec.points:
+        products = out / "runs" / spec.key(point) / "products.json"
+        if not products.exists():
+            continue
+        record = json.loads(products.read_text())
+        record.update(_analyse(products.parent, spec.analyses))
+        write_json_atomic(products, record)
+        done += 1
+    return done
+
+
 def _executor(jobs: int):
     try:
         from mpi4py import MPI
@@ -255,10 +271,13 @@ def make_plots(spec: Spec, rows: list[dict], out: Path) -> list[Path]:
     return written
 
 
-def run_sweep(spec: Spec, out: Path, jobs: int = 1, progress: bool = True) -> list[dict]:
+def run_sweep(spec: Spec, out: Path, jobs: int = 1, progress: bool = True,
+              again: bool = False) -> list[dict]:
     from tqdm import tqdm
 
     out.mkdir(parents=True, exist_ok=True)
+    if again:
+        reanalyse(spec, out)
     deck = str(spec.deck.relative_to(PROJECT_ROOT))
     todo = [p for p in spec.points if not (out / "runs" / spec.key(p) / "products.json").exists()]
     if todo:
@@ -278,6 +297,8 @@ def main(argv=None) -> int:
     parser.add_argument("spec", type=Path)
     parser.add_argument("--jobs", type=int, default=1, help="local worker processes (without MPI)")
     parser.add_argument("--out", type=Path, default=None, help="default out/sweeps/<spec name>")
+    parser.add_argument("--reanalyse", action="store_true",
+                        help="run the analyses again on the finished runs (the deck is not run again)")
     args = parser.parse_args(argv)
     try:
         spec = Spec(args.spec)
@@ -285,7 +306,11 @@ def main(argv=None) -> int:
         print(f"workflows.sweep: {exc}", file=sys.stderr)
         return 2
     out = args.out or PROJECT_ROOT / "out" / "sweeps" / spec.name
-    rows = run_sweep(spec, out, args.jobs)
+    try:
+        rows = run_sweep(spec, out, args.jobs, again=args.reanalyse)
+    except (OSError, ValueError, KeyError) as exc:     # --reanalyse on a run whose files are gone
+        print(f"workflows.sweep: {exc}", file=sys.stderr)
+        return 2
     counts = {s: sum(r["status"] == s for r in rows) for s in ("ok", "failed", "missing")}
     print(f"{spec.name}: {counts['ok']} ok, {counts['failed']} failed, {counts['missing']} missing; "
           f"index {out / 'index.csv'}")
