@@ -60,11 +60,23 @@ def test_bad_input_stops_before_any_run(out, variables, message):
     assert "Setting up Verlet run" not in err.value.output
 
 
-def test_small_bottom_deposit_has_the_small_discs_below(out):
-    """init small_bottom (study 003, Appendix): the settled deposit keeps the small discs low."""
-    run_deck(DECK, out, {"ratio": 5, "vs": 0.2, "init": "small_bottom", "t_end": 5})
+@pytest.mark.parametrize("init,nprocs", [("small_bottom", 1), ("small_top", 1), ("small_top", 2)])
+def test_split_inits_put_the_small_discs_where_asked(out, init, nprocs):
+    """init small_bottom / small_top (study 003, Appendix): two-stage fill, the lower species first.
+
+    Filled together, small discs fell through the loose large ones (small_top's small
+    discs ended 0.6x as high as the large ones); box_len 10 gives the tiny preset's 20
+    large discs two layers, so that the small ones have something to lie on or under."""
+    run_deck(DECK, out, {"ratio": 5, "vs": 0.2, "init": init, "box_len": 10, "t_end": 1}, nprocs=nprocs)
     deposit = read_last(out / "dump.initial")
     th = math.radians(30)
     height = deposit["x"] * math.sin(th) + deposit["y"] * math.cos(th)
     small, large = height[deposit["type"] == 2], height[deposit["type"] == 1]
-    assert small.mean() < 0.5 * large.mean()
+    assert (len(large), len(small)) == (20, 125)       # n_l = 0.8 x 25, n_s = 0.2 x 25 x 5^2
+    if init == "small_bottom":
+        assert small.mean() < 0.5 * large.mean()
+    else:
+        assert small.mean() > 1.5 * large.mean()
+    # Walton-Braun keeps 1 - e^2 = 96 % of a contact's largest overlap once unloaded, so the
+    # large discs' landing shows: the study's bound is 10 % of the smaller diameter
+    assert (bed_gap(deposit) / (2 * deposit["radius"])).min() > -0.1
