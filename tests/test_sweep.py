@@ -104,6 +104,24 @@ keys = ["e_measured"]
     assert "time-step guard" in failed["log_tail"]
 
 
+def test_an_analysis_that_raises_is_a_failed_run_not_a_missing_one(tmp_path):
+    spec = write_spec(tmp_path, """
+[grid]
+e = [0.5]
+
+[[analyses]]
+name = "runout"
+params = { nonsense = 1 }
+keys = ["mu_global"]
+""")
+    out = tmp_path / "out"
+    assert main([str(spec), "--out", str(out)]) == 1
+    (row,) = index(out)
+    assert row["status"] == "failed"
+    failed = json.loads((out / "runs" / row["key"] / "failed.json").read_text())
+    assert failed["log_tail"].startswith("TypeError:") and "nonsense" in failed["log_tail"]
+
+
 @pytest.mark.parametrize("body,message", [
     ("[grid]\nfrobnicate = [1, 2]\n", "'frobnicate' is not a variable of decks/validation/collision.in"),
     ("[grid]\ne = []\n", "grid variable 'e' needs a non-empty list of values"),

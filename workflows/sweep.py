@@ -193,8 +193,8 @@ def run_point(deck: str, preset: str, point: dict, run_dir: str, analyses: list[
         record.update(_analyse(run_dir, analyses))
         record.update(status="ok", wall_s=round(time.perf_counter() - start, 3))
         write_json_atomic(products, record)
-    except (DeckError, OSError, ValueError, KeyError) as exc:
-        tail = exc.output[-3000:] if isinstance(exc, DeckError) else str(exc)
+    except Exception as exc:    # any failure, the analyses' own bugs too, is a failed run, not a lost one
+        tail = exc.output[-3000:] if isinstance(exc, DeckError) else f"{type(exc).__name__}: {exc}"
         record.update(status="failed", wall_s=round(time.perf_counter() - start, 3), log_tail=tail)
         write_json_atomic(run_dir / "failed.json", record)
     finally:
