@@ -6,8 +6,10 @@ Runs, in this run and on this machine: the loading stiffness k_L at the
 study's value (1.7e5 rho d_s^2 g) and /10 and /100, dt = t_c/10 and t_c/25,
 Walton-Braun against hooke with damping coeff_restitution 0.2, and the
 seeds 1..N at the cheapest Walton-Braun setting for the run-to-run scatter.
-Prints wall time (the deck's own, from run.json), mu_global = H_cm/L_cm, its change against the stiffest,
-finest run, the scatter over seeds, and the deepest bed overlap of the
+Prints wall time (the deck's own, from run.json), mu_global = H_cm/L_cm and
+mu_body (the same for the deposit's main body, without the discs that rolled
+away: postprocess/deposit.py), their changes against the stiffest, finest
+run in units of their scatter over seeds, and the deepest bed overlap of the
 deposit (the study keeps overlaps under 0.1 d_s). Results also go to
 out/bench/bidisperse_error.json.
 """
@@ -51,8 +53,9 @@ def measure(preset: str, nprocs: int, out_root: Path, reuse: bool = False, **var
             return {**variables, "failed": reason}
     wall = float(json.loads((out / "run.json").read_text())["wall_s"])
     initial, final = read_last(out / "dump.initial"), read_last(out / "dump.final")
-    mu = Runout(flow_axis="x", vertical_axis="y").run([initial, final]).results.mu_global
-    return {**variables, "wall_s": wall, "mu_global": mu, "bed_overlap_final": deepest_bed_overlap(final),
+    runout = Runout(flow_axis="x", vertical_axis="y").run([initial, final]).results
+    return {**variables, "wall_s": wall, "mu_global": runout.mu_global, "mu_body": runout.mu_body,
+            "runaway_count": runout.runaway_count, "bed_overlap_final": deepest_bed_overlap(final),
             "t_end": final.time}
 
 
@@ -74,22 +77,25 @@ def main(argv=None) -> int:
         print(f"  {variables}: {rows[-1].get('wall_s', rows[-1].get('failed'))}", flush=True)
     ok = [r for r in rows if "failed" not in r]
     ref = ok[0]
-    seeds = [r["mu_global"] for r in ok if r.get("kL") == 0.1 and r.get("dt_factor") == 10
+    seeds = [r for r in ok if r.get("kL") == 0.1 and r.get("dt_factor") == 10
              and r.get("contact", "walton_braun") == "walton_braun"]
-    scatter = float(np.std(seeds, ddof=1)) if len(seeds) > 1 else math.nan
+    scatter = {m: float(np.std([r[m] for r in seeds], ddof=1)) if len(seeds) > 1 else math.nan
+               for m in ("mu_global", "mu_body")}
     print(f"\nbidisperse ratio 3, v_s 0.6, {args.preset} preset, {args.np} ranks; reference = first row; "
-          f"seed scatter (std of mu over {len(seeds)} seeds at k_L/10, t_c/10) = {scatter:.4f}")
-    print("| contact | k_L factor | dt = t_c / | seed | wall [s] | speed-up | mu | d mu | d mu / scatter | bed overlap / d_s |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
+          f"seed scatter (std over {len(seeds)} seeds at k_L/10, t_c/10): mu_global {scatter['mu_global']:.4f}, "
+          f"mu_body {scatter['mu_body']:.4f}")
+    print("| contact | k_L factor | dt = t_c / | seed | wall [s] | speed-up | mu_global | d / scatter "
+          "| mu_body | d / scatter | rolled away | bed overlap / d_s |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         if "failed" in r:
             print(f"| {r.get('contact', 'walton_braun')} | {r['kL']:g} | {r['dt_factor']} | {r.get('seed', 1)} "
                   f"| failed: {r['failed']} |")
             continue
-        d = r["mu_global"] - ref["mu_global"]
+        cells = [f"{r[m]:.4f} | {(r[m] - ref[m]) / scatter[m]:+.2f}" for m in ("mu_global", "mu_body")]
         print(f"| {r.get('contact', 'walton_braun')} | {r['kL']:g} | {r['dt_factor']} | {r.get('seed', 1)} "
-              f"| {r['wall_s']:.1f} | {ref['wall_s'] / r['wall_s']:.2f} | {r['mu_global']:.4f} | {d:+.4f} "
-              f"| {d / scatter:+.2f} | {r['bed_overlap_final']:.3f} |")
+              f"| {r['wall_s']:.1f} | {ref['wall_s'] / r['wall_s']:.2f} | {cells[0]} | {cells[1]} "
+              f"| {r['runaway_count']} | {r['bed_overlap_final']:.3f} |")
     args.out.mkdir(parents=True, exist_ok=True)
     (args.out.parent / "bidisperse_error.json").write_text(json.dumps({"rows": rows, "scatter": scatter}, indent=2))
     return 0
