@@ -80,21 +80,30 @@ def deposit_plan(frame, path, across: str = "y", along: str = "x", height: str =
     plt.close(fig)
 
 
-def mu_against(values, mus, parameter: str, path, groups=None) -> None:
-    """Global friction mu = H_cm/L_cm against a swept parameter (study 003, Figs. 11-12).
+def mu_against(values, mus, parameter: str, path, groups=None, quantity: str = "mu = H_cm / L_cm",
+               group_name: str | None = None) -> dict:
+    """A scalar (default mu = H_cm/L_cm) against a swept parameter (study 003, Figs. 11-12).
 
     ``groups`` optionally labels each point (e.g. the size ratio), one line per label.
+    Repeats (seeds) at one parameter value are drawn as points; the line joins their means.
+    Returns the lines drawn: {label: (parameter values, means)}.
     """
     values, mus = np.asarray(values, float), np.asarray(mus, float)
     labels = np.asarray(groups) if groups is not None else np.full(len(values), "")
     fig, ax = plt.subplots(figsize=(6, 4))
+    lines = {}
     for label in dict.fromkeys(labels.tolist()):
         pick = labels == label
-        order = np.argsort(values[pick])
-        ax.plot(values[pick][order], mus[pick][order], "o-", label=str(label) if label != "" else None)
+        x, y = values[pick], mus[pick]
+        at = np.unique(x)
+        lines[label] = (at, np.array([y[x == v].mean() for v in at]))
+        line, = ax.plot(*lines[label], "o-", label=str(label) if label != "" else None)
+        if len(at) < len(x):
+            ax.plot(x, y, ".", color=line.get_color(), alpha=0.5)
     ax.set_xlabel(parameter)
-    ax.set_ylabel("mu = H_cm / L_cm")
+    ax.set_ylabel(quantity)
     if groups is not None:
-        ax.legend()
+        ax.legend(title=group_name)
     save_figure(fig, path)
     plt.close(fig)
+    return lines

@@ -13,6 +13,18 @@ def test_speed_bands_are_the_studies_five_bands():
 def test_mu_against_a_swept_parameter_writes_a_png(tmp_path):
     from postprocess.plots import mu_against
 
-    mu_against([0.1, 0.25, 0.5, 0.1, 0.25], [0.5, 0.4, 0.45, 0.52, 0.47], "v_s", tmp_path / "mu.png",
-               groups=["8.33", "8.33", "8.33", "2", "2"])
+    lines = mu_against([0.1, 0.25, 0.5, 0.1, 0.25], [0.5, 0.4, 0.45, 0.52, 0.47], "v_s", tmp_path / "mu.png",
+                       groups=["8.33", "8.33", "8.33", "2", "2"])
     assert (tmp_path / "mu.png").read_bytes()[:4] == b"\x89PNG"
+    assert list(lines) == ["8.33", "2"]
+    np.testing.assert_allclose(lines["2"][1], [0.52, 0.47])
+
+
+def test_repeats_at_one_value_are_joined_by_their_mean(tmp_path):
+    from postprocess.plots import mu_against
+
+    lines = mu_against([0.2, 0.2, 0.5, 0.5, 0.5], [0.40, 0.44, 0.30, 0.33, 0.36], "v_s", tmp_path / "m.png",
+                       quantity="mu_body")
+    at, means = lines[""]
+    np.testing.assert_allclose(at, [0.2, 0.5])
+    np.testing.assert_allclose(means, [0.42, 0.33])

@@ -266,7 +266,8 @@ def make_plots(spec: Spec, rows: list[dict], out: Path) -> list[Path]:
             continue
         path = out / plot.get("file", f"{y}_vs_{x}.png")
         mu_against([r["variables"][x] for r in pick], [r[y] for r in pick], x, path,
-                   groups=[str(r["variables"].get(group)) for r in pick] if group else None)
+                   groups=[str(r["variables"].get(group)) for r in pick] if group else None,
+                   quantity="mu = H_cm / L_cm" if y == "mu_global" else y, group_name=group)
         written.append(path)
     return written
 
