@@ -104,6 +104,29 @@ keys = ["e_measured"]
     assert "time-step guard" in failed["log_tail"]
 
 
+def test_runs_read_the_decks_snapshot_taken_when_the_sweep_starts(tmp_path, monkeypatch):
+    """The runs run from OUT/deck_snapshot, so edits to decks/ during a sweep cannot reach them:
+    a snapshot whose deck stops at once makes every run fail with its message."""
+    import workflows.sweep as sweep
+
+    real = sweep.snapshot_decks
+
+    def edited_snapshot(out):
+        root = real(out)
+        deck = root / DECK
+        deck.write_text('print "read from the snapshot"\nquit 7\n' + deck.read_text())
+        return root
+
+    monkeypatch.setattr(sweep, "snapshot_decks", edited_snapshot)
+    out = tmp_path / "out"
+    assert main([str(write_spec(tmp_path, FOUR)), "--out", str(out)]) == 1
+    rows = index(out)
+    assert [r["status"] for r in rows] == ["failed"] * 4
+    failed = json.loads((out / "runs" / rows[0]["key"] / "failed.json").read_text())
+    assert "read from the snapshot" in failed["log_tail"]
+    assert (ROOT / DECK).read_text() in (out / "deck_snapshot" / DECK).read_text()
+
+
 def test_an_analysis_that_raises_is_a_failed_run_not_a_missing_one(tmp_path):
     spec = write_spec(tmp_path, """
 [grid]

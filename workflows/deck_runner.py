@@ -48,12 +48,13 @@ def lmp_command(deck: str | Path, variables: dict | None = None, nprocs: int = 1
 
 
 def run_deck(deck: str | Path, out: str | Path, variables: dict | None = None,
-             nprocs: int = 1, timeout: float = 600, check: bool = True) -> DeckRun:
-    """Run ``deck`` from the project root with ``-var out OUT`` and the given variables."""
+             nprocs: int = 1, timeout: float = 600, check: bool = True,
+             root: str | Path = PROJECT_ROOT) -> DeckRun:
+    """Run ``deck`` from ``root`` (default the project root) with ``-var out OUT`` and the given variables."""
     out = Path(out).resolve()
     merged = {"preset": "tiny", **(variables or {}), "out": out}
     env = dict(os.environ, OMP_NUM_THREADS=os.environ.get("OMP_NUM_THREADS", "1"))
-    proc = subprocess.run(lmp_command(deck, merged, nprocs), cwd=PROJECT_ROOT, env=env,
+    proc = subprocess.run(lmp_command(deck, merged, nprocs), cwd=root, env=env,
                           capture_output=True, text=True, timeout=timeout)
     output = proc.stdout + proc.stderr
     if check and proc.returncode != 0:

@@ -15,7 +15,10 @@ finished runs and redoes the half-finished ones. A failed run leaves
 ``failed.json`` with its log tail and does not stop the others (it is tried
 again next time). ``OUT/index.csv`` is rebuilt from the products after every
 sweep: one row per state point with its variables, the analyses' scalars,
-``wall_s`` and ``status``. ``--reanalyse`` runs the spec's analyses again on
+``wall_s`` and ``status``. The runs read their decks from a copy of ``decks/``
+taken when the sweep starts (``OUT/deck_snapshot``): LAMMPS reads a deck while
+it runs, so an edit in the working tree would otherwise change or break the
+runs in flight (measured: two runs failed on a shifted line). ``--reanalyse`` runs the spec's analyses again on
 the finished runs' files (after an analysis gained a key) without running
 the deck again.
 """
@@ -173,7 +176,18 @@ def _files(run_dir: Path, pattern) -> list[Path]:
     return files
 
 
-def run_point(deck: str, preset: str, point: dict, run_dir: str, analyses: list[dict], key: str) -> dict:
+def snapshot_decks(out: Path) -> Path:
+    """A fresh copy of decks/ under OUT/deck_snapshot; the runs of this sweep run from it."""
+    root, tmp = out / "deck_snapshot", out / ".deck_snapshot.tmp"
+    shutil.rmtree(tmp, ignore_errors=True)
+    shutil.copytree(PROJECT_ROOT / "decks", tmp / "decks")
+    shutil.rmtree(root, ignore_errors=True)
+    os.replace(tmp, root)
+    return root
+
+
+def run_point(deck: str, preset: str, point: dict, run_dir: str, analyses: list[dict], key: str,
+              root: str | None = None) -> dict:
     """One task: run the deck in its directory, analyse, write products.json (or failed.json)."""
     run_dir = Path(run_dir)
     products = run_dir / "products.json"
@@ -189,7 +203,7 @@ def run_point(deck: str, preset: str, point: dict, run_dir: str, analyses: list[
     # a task launched by mpi4py.futures must not hand its PMI environment to lmp
     env_backup = {k: os.environ.pop(k) for k in list(os.environ) if k.startswith(("PMI_", "MPI_LOCALNRANKS", "HYDRA_"))}
     try:
-        run_deck(deck, run_dir, {**point, "preset": preset}, timeout=3600)
+        run_deck(deck, run_dir, {**point, "preset": preset}, timeout=3600, root=root or PROJECT_ROOT)
         record.update(_analyse(run_dir, analyses))
         record.update(status="ok", wall_s=round(time.perf_counter() - start, 3))
         write_json_atomic(products, record)
@@ -282,9 +296,10 @@ def run_sweep(spec: Spec, out: Path, jobs: int = 1, progress: bool = True,
     deck = str(spec.deck.relative_to(PROJECT_ROOT))
     todo = [p for p in spec.points if not (out / "runs" / spec.key(p) / "products.json").exists()]
     if todo:
+        root = str(snapshot_decks(out))
         with _executor(jobs) as pool:
             futures = [pool.submit(run_point, deck, spec.preset, p, str(out / "runs" / spec.key(p)),
-                                   spec.analyses, spec.key(p)) for p in todo]
+                                   spec.analyses, spec.key(p), root) for p in todo]
             for _ in tqdm(as_completed(futures), total=len(futures), desc=spec.name,
                           disable=not (progress and sys.stderr.isatty())):
                 pass
