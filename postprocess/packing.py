@@ -14,7 +14,9 @@
   the small beads of the basal layer spread over the deposit length L at
   compactness C (0.78 in the study; ``basal_compactness='measured'`` uses the
   measured compactness of those beads). A small bead belongs to the basal
-  layer when no large bead lies below it within its column (|dx| < r_l + r_s);
+  layer when its centre lies beneath the contour under the lowest large beads
+  (study's Fig. 17; ours: the lowest large bottom per large-diameter bin along
+  the flow, joined by straight lines, flat beyond the ends);
   L is the span between the rear and front percentiles along the flow of the
   deposit's main body (postprocess/deposit.py), so that, as in the study,
   discs that rolled away on their own count neither in L nor in the layer.
@@ -105,15 +107,36 @@ def compactness(points: np.ndarray, radii: np.ndarray, reach: float | None = Non
     return out
 
 
+def lower_contour(flow, height, radius, large) -> tuple[np.ndarray, np.ndarray]:
+    """The contour under the lowest large beads: (positions, heights) of its nodes.
+
+    Along the flow, in bins one large diameter wide, the node is the lowest
+    bottom (height - radius) of a large bead in the bin, at that bead's
+    position; between nodes the contour is linear, beyond them flat.
+    """
+    fl, bottom = flow[large], height[large] - radius[large]
+    width = 2.0 * radius[large].mean()
+    bins = np.floor((fl - fl.min()) / width).astype(int)
+    nodes = []
+    for b in np.unique(bins):
+        members = np.nonzero(bins == b)[0]
+        lowest = members[np.argmin(bottom[members])]
+        nodes.append((fl[lowest], bottom[lowest]))
+    nodes.sort()
+    return np.array([n[0] for n in nodes]), np.array([n[1] for n in nodes])
+
+
 def basal_small(flow, height, radius, small) -> np.ndarray:
-    """Small beads with no large bead below them in their column."""
+    """Small beads whose centres lie beneath the contour under the lowest large beads.
+
+    Study 003, section 4.4 and Fig. 17: "a contour under such large particles
+    is defined ... counting the small particles which are beneath the contour".
+    """
     large = ~small
-    xl, hl, rl = flow[large], height[large], radius[large]
-    basal = np.zeros(len(radius), dtype=bool)
-    for i in np.nonzero(small)[0]:
-        column = np.abs(xl - flow[i]) < rl + radius[i]
-        basal[i] = not np.any(hl[column] < height[i])
-    return basal
+    if not large.any():
+        return np.zeros(len(radius), dtype=bool)
+    at, level = lower_contour(flow, height, radius, large)
+    return small & (height < np.interp(flow, at, level))
 
 
 class Packing(Analysis):

@@ -91,3 +91,27 @@ def test_discs_that_rolled_away_count_neither_in_L_nor_in_the_layer():
     assert res.deposit_length == pytest.approx(39.0)
     every = Packing(front_percentile=100, rear_percentile=0, body_gap=None).run([f]).results
     assert every.deposit_length == pytest.approx(500.0) and every.basal_count == 42
+
+
+def test_the_basal_layer_is_what_lies_beneath_the_contour_under_the_lowest_large_beads():
+    # two large discs (r = 2) 20 apart, bottoms at y = 1; between them a basal row of
+    # small discs at y = 0.5 (beneath the contour y = 1) and a second row at y = 1.5
+    # (above it: not basal, although no large disc lies below them)
+    from postprocess.packing import basal_small, lower_contour
+
+    lx, ly = np.array([0.0, 20.0]), np.array([3.0, 3.0])
+    sx = np.r_[np.arange(3.0, 18.0), np.arange(3.0, 18.0)]
+    sy = np.r_[np.full(15, 0.5), np.full(15, 1.5)]
+    flow, height = np.r_[lx, sx], np.r_[ly, sy]
+    radius = np.r_[2.0, 2.0, np.full(30, 0.5)]
+    small = radius < 1
+    at, level = lower_contour(flow, height, radius, ~small)
+    np.testing.assert_allclose(at, [0.0, 20.0])
+    np.testing.assert_allclose(level, [1.0, 1.0])
+    basal = basal_small(flow, height, radius, small)
+    assert basal.tolist() == [False, False] + [True] * 15 + [False] * 15
+    # a lower large disc pulls the contour down: linear between the nodes
+    height[1] = 2.0                                   # bottom at 0 at x = 20
+    at, level = lower_contour(flow, height, radius, ~small)
+    assert np.interp(10.0, at, level) == pytest.approx(0.5)
+    assert basal_small(flow, height, radius, small)[2:17].tolist() == [True] * 7 + [False] * 8
