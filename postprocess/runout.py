@@ -5,8 +5,8 @@ and L_cm = |x_cm,final - x_cm,initial|, between the first and last frames (or
 the frames given). ``mu_body`` is the same ratio for the deposit's main body
 (postprocess/deposit.py: the linked cluster of largest mass in the last
 frame, the same particles' centre of mass in the first), leaving out the
-discs that rolled away on their own. The kinetic-energy series is E_k / E_p,i (study 003,
-section 3.1 and Fig. 13): E_k = 1/2 sum m v^2 over the translational
+discs that rolled away on their own. The kinetic-energy series is
+E_k / E_p,i (study 003, section 3.1 and Fig. 13): E_k = 1/2 sum m v^2 over the translational
 velocities, E_p,i = sum m g (h - base_level) of the initial frame.
 
 Masses come from a ``mass`` column, else from ``radius`` and ``density`` as
@@ -145,7 +145,7 @@ class Runout(Analysis):
     def _pick(self, k, count):
         if k >= 0:
             return self._picked.get(k)
-        return self._recent[k] if -k <= len(self._recent) and count + k >= 0 else None
+        return self._recent[k] if -k <= min(len(self._recent), count) else None
 
     def _body_runout(self, count):
         """mu = H_cm / L_cm of the last frame's main body (the same particles in both frames)."""
