@@ -17,6 +17,7 @@ and renamed, so a failed run leaves none.
 from __future__ import annotations
 
 import argparse
+import math
 import sys
 from pathlib import Path
 
@@ -64,7 +65,7 @@ def _body_gap(text):
     try:
         value = float(text)
     except ValueError:
-        raise argparse.ArgumentTypeError(f"must be a number >= 0 or 'none', got '{text}'") from None
+        value = math.nan
     if not value >= 0:
         raise argparse.ArgumentTypeError(f"must be a number >= 0 or 'none', got '{text}'")
     return value

@@ -32,7 +32,7 @@ import numpy as np
 from scipy.spatial import ConvexHull, QhullError
 
 from postprocess.analysis import Analysis
-from postprocess.deposit import main_body
+from postprocess.deposit import check_body_gap, main_body
 from postprocess.runout import frame_dimension
 from postprocess.segregation import Segregation
 
@@ -117,13 +117,10 @@ def lower_contour(flow, height, radius, large) -> tuple[np.ndarray, np.ndarray]:
     fl, bottom = flow[large], height[large] - radius[large]
     width = 2.0 * radius[large].mean()
     bins = np.floor((fl - fl.min()) / width).astype(int)
-    nodes = []
-    for b in np.unique(bins):
-        members = np.nonzero(bins == b)[0]
-        lowest = members[np.argmin(bottom[members])]
-        nodes.append((fl[lowest], bottom[lowest]))
-    nodes.sort()
-    return np.array([n[0] for n in nodes]), np.array([n[1] for n in nodes])
+    by_bin = np.lexsort((bottom, bins))                 # each bin's lowest bottom first
+    lowest = by_bin[np.r_[True, np.diff(bins[by_bin]) != 0]]
+    lowest = lowest[np.argsort(fl[lowest])]
+    return fl[lowest], bottom[lowest]
 
 
 def basal_small(flow, height, radius, small) -> np.ndarray:
@@ -161,11 +158,9 @@ class Packing(Analysis):
             raise ValueError(f"basal_compactness must be in (0, 1] or 'measured', got {basal_compactness!r}")
         if not 0.0 <= rear_percentile < front_percentile <= 100.0:
             raise ValueError("need 0 <= rear_percentile < front_percentile <= 100")
-        if body_gap is not None and not body_gap >= 0:
-            raise ValueError(f"body_gap must be >= 0 or None, got {body_gap!r}")
         super().__init__(flow_axis=flow_axis, normal_axis=normal_axis, threshold=threshold,
                          basal_compactness=basal_compactness, front_percentile=front_percentile,
-                         rear_percentile=rear_percentile, body_gap=body_gap)
+                         rear_percentile=rear_percentile, body_gap=check_body_gap(body_gap))
 
     def _prepare(self):
         self._frames = []

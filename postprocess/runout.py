@@ -21,7 +21,7 @@ from collections import deque
 import numpy as np
 
 from postprocess.analysis import Analysis
-from postprocess.deposit import main_body
+from postprocess.deposit import check_body_gap, main_body
 
 AXES = ("x", "y", "z")
 
@@ -72,12 +72,10 @@ class Runout(Analysis):
             raise ValueError("need 0 <= rear_percentile < front_percentile <= 100")
         if g <= 0 or dt <= 0 or stop_ratio <= 0 or density <= 0:
             raise ValueError("g, dt, stop_ratio and density must be > 0")
-        if body_gap is not None and not body_gap >= 0:
-            raise ValueError(f"body_gap must be >= 0 or None, got {body_gap!r}")
         super().__init__(flow_axis=flow_axis, vertical_axis=vertical_axis, g=g,
                          base_level=base_level, dt=dt, front_percentile=front_percentile,
                          rear_percentile=rear_percentile, stop_ratio=stop_ratio, density=density,
-                         frames=tuple(frames), body_gap=body_gap)
+                         frames=tuple(frames), body_gap=check_body_gap(body_gap))
 
     def _prepare(self):
         self._rows = []       # per frame: time, xcm, hcm, front, rear, ek, ep
