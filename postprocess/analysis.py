@@ -6,7 +6,12 @@ Modelled on MDAnalysis's ``AnalysisBase`` and freud's compute objects:
   values) and read-only afterwards;
 * ``run(frames)`` feeds frames one at a time and returns ``self``;
 * ``results`` raises :class:`NotComputedError` before ``run``;
-* ``repr`` shows the parameters so the object can be rebuilt from it.
+* ``repr`` shows the parameters so the object can be rebuilt from it;
+* frames with no atoms (a pour's first frame, before any insertion) are
+  skipped and counted in ``results["empty_frames"]``; frame indices such as
+  runout's ``frames`` count the frames that hold atoms;
+* a ``KeyError`` or ``ValueError`` raised on a frame becomes a
+  :class:`FrameError` naming the frame's timestep.
 """
 
 from __future__ import annotations
@@ -16,6 +21,14 @@ from typing import Iterable
 
 class NotComputedError(RuntimeError):
     """Results were read before ``run``."""
+
+
+class FrameError(ValueError):
+    """An analysis could not use a frame; the message names its timestep."""
+
+
+class AtomSetWarning(UserWarning):
+    """The frames an analysis compares hold different atoms (insertion, deletion, loss)."""
 
 
 class Results(dict):
@@ -58,13 +71,26 @@ class Analysis:
 
     def run(self, frames: Iterable):
         self._prepare()
-        count = 0
+        count = empty = 0
         for frame in frames:
-            self._single_frame(frame)
+            if getattr(frame, "natoms", None) == 0:
+                empty += 1
+                continue
+            try:
+                self._single_frame(frame)
+            except (KeyError, ValueError) as exc:
+                step = getattr(frame, "timestep", None)
+                if step is None or isinstance(exc, FrameError):    # a force table names its file
+                    raise
+                message = exc.args[0] if exc.args else type(exc).__name__
+                raise FrameError(f"frame at step {step}: {message}") from None
             count += 1
         if count == 0:
-            raise ValueError(f"{type(self).__name__}: no frames to analyse")
-        object.__setattr__(self, "_results", Results(self._conclude()))
+            raise ValueError(f"{type(self).__name__}: no frames to analyse"
+                             + (f" ({empty} {'frame holds' if empty == 1 else 'frames hold'} no atoms)" if empty else ""))
+        results = Results(self._conclude())
+        results["empty_frames"] = empty
+        object.__setattr__(self, "_results", results)
         return self
 
     # subclasses implement these

@@ -1,6 +1,6 @@
 """``postprocess`` command line: one subcommand per analysis, shared output options.
 
-    postprocess info FILE
+    postprocess info FILE... [--json OUT]
     postprocess runout DUMP... --json OUT [--csv OUT] [--plot OUT.png] [options]
     postprocess impact FORCEFILE... --normal NX NY NZ --json OUT [--columns A,B,C] [--dt DT]
     postprocess impact DUMP... --dump --columns A,B,C --normal NX NY NZ --json OUT [--dt DT]
@@ -9,9 +9,14 @@
     postprocess fronts DUMP... --json OUT [--csv OUT] [--plot OUT.png] [options]
     postprocess avalanches DUMP... --json OUT [--csv OUT] [--omega W --centre CX CY --drum-radius R]
 
-Exit codes: 0 success, 2 bad input (one line on stderr naming the file and
-the frame or line; no traceback). Outputs are written under a temporary name
-and renamed, so a failed run leaves none.
+Several dump files are read in time order (by the TIMESTEP of their first
+frame), whatever order they are given in; see postprocess.dump.Trajectory.
+
+Exit codes: 0 success, 2 bad input or any other failure (one line on stderr
+naming the file and the frame or line; never a traceback). Warnings (say,
+frames compared over a changed atom set) are one line each on stderr.
+Outputs are written under a temporary name and renamed, so a failed run
+leaves none.
 """
 
 from __future__ import annotations
@@ -19,12 +24,13 @@ from __future__ import annotations
 import argparse
 import math
 import sys
+import warnings
 from pathlib import Path
 
 from tqdm import tqdm
 
 from postprocess import output
-from postprocess.dump import DumpFormatError, iter_frames
+from postprocess.dump import DumpFormatError, Trajectory
 from postprocess.forcefile import ForceFileError, read_force_file
 
 
@@ -38,23 +44,31 @@ class _Parser(argparse.ArgumentParser):
 
 
 class _Frames:
-    """Frames of several dumps in order, remembering where the current one came from."""
+    """Frames of several dumps in time order, remembering where the current one came from."""
 
     def __init__(self, paths, progress=True):
-        self.paths = [Path(p) for p in paths]
-        self.where = ""
+        self.trajectory = Trajectory(paths)
+        self.paths = self.trajectory.paths
         self.progress = progress
         self.last = None
+        self.reading = False
+
+    @property
+    def where(self) -> str:
+        """The file being read, or (after the last frame) the files read."""
+        if self.reading and self.trajectory.current is not None:
+            return str(self.trajectory.current)
+        return str(self.paths[0]) if len(self.paths) == 1 else \
+            f"{self.paths[0]} .. {self.paths[-1]} ({len(self.paths)} files)"
 
     def __iter__(self):
         bar = tqdm(desc="frames", unit="frame", disable=not (self.progress and sys.stderr.isatty()))
-        for path in self.paths:
-            self.where = str(path)
-            for frame in iter_frames(path):
-                self.where = f"{path}: frame at step {frame.timestep}"
-                self.last = frame
-                bar.update()
-                yield frame
+        self.reading = True
+        for frame in self.trajectory:
+            self.last = frame
+            bar.update()
+            yield frame
+        self.reading = False
         bar.close()
 
 
@@ -89,8 +103,9 @@ def _parser():
     parser = _Parser(prog="postprocess", description="Analyses of LAMMPS dump and force files.")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
-    info = sub.add_parser("info", help="frames, atoms, columns and time range of a dump")
-    info.add_argument("file", type=Path)
+    info = sub.add_parser("info", help="frames, atoms, columns and time range of dumps")
+    info.add_argument("files", nargs="+", type=Path)
+    info.add_argument("--json", type=Path, help="the same as JSON")
 
     runout = sub.add_parser("runout", help="centre-of-mass runout, mu = H_cm/L_cm, front, stop time")
     runout.add_argument("files", nargs="+", type=Path)
@@ -208,25 +223,47 @@ def _packing(args):
 
 
 def _info(args):
-    frames = atoms_min = atoms_max = 0
-    first = last = None
-    columns = []
-    for frame in iter_frames(args.file):
-        if frames == 0:
-            atoms_min = atoms_max = frame.natoms
-            columns = list(frame.columns)
-            first = frame
-        atoms_min, atoms_max = min(atoms_min, frame.natoms), max(atoms_max, frame.natoms)
-        last = frame
-        frames += 1
-    atoms = str(atoms_min) if atoms_min == atoms_max else f"{atoms_min}..{atoms_max}"
-    print(f"file:      {args.file}")
-    print(f"frames:    {frames}")
-    print(f"atoms:     {atoms}")
+    frames = _Frames(args.files, progress=False)
+    count = empty = 0
+    atoms, steps, times = [], [], []
+    columns: list[str] = []
+    for frame in frames:
+        count += 1
+        empty += frame.natoms == 0
+        atoms.append(frame.natoms)
+        steps.append(frame.timestep)
+        times.append(frame.time)
+        columns = columns or list(frame.columns)
+    timed = all(t is not None for t in times)
+    summary = {
+        "files": [str(p) for p in frames.paths],
+        "frames": count,
+        "empty_frames": empty,
+        "atoms_min": min(atoms),
+        "atoms_max": max(atoms),
+        "columns": columns,
+        "coordinates": {a: frames.last.coordinate_source(a) for a in ("x", "y", "z")},
+        "timestep_first": steps[0],
+        "timestep_last": steps[-1],
+        "time_first": times[0] if timed else None,
+        "time_last": times[-1] if timed else None,
+    }
+    if args.json:
+        if not args.json.parent.is_dir():
+            raise DumpFormatError(f"{args.json}: its folder does not exist")
+        output.write_json(args.json, summary)
+    span = str(summary["atoms_min"]) if summary["atoms_min"] == summary["atoms_max"] \
+        else f"{summary['atoms_min']}..{summary['atoms_max']}"
+    print("files:     " + "\n           ".join(summary["files"]))
+    print(f"frames:    {count}" + (f" ({empty} with no atoms)" if empty else ""))
+    print(f"atoms:     {span}")
     print(f"columns:   {' '.join(columns)}")
-    print(f"timesteps: {first.timestep}..{last.timestep}")
-    if first.time is not None:
-        print(f"time:      {first.time:g}..{last.time:g}")
+    derived = [f"{a} from {c}" for a, c in summary["coordinates"].items() if c not in (None, a)]
+    if derived:
+        print(f"coords:    {', '.join(derived)}")
+    print(f"timesteps: {steps[0]}..{steps[-1]}")
+    if timed:
+        print(f"time:      {times[0]:g}..{times[-1]:g}")
 
 
 def _runout(args):
@@ -259,7 +296,7 @@ def _impact(args):
 
         if not columns:
             raise UsageError("postprocess impact: --dump needs --columns naming three per-atom columns")
-        analysis.run(force_table_from_dump(p, columns) for p in args.files)
+        analysis.run([force_table_from_dump(args.files, columns)])
     else:
         analysis.run(read_force_file(p) for p in args.files)
     r = analysis.results
@@ -287,7 +324,7 @@ def _segregation(args):
 
 
 def _guarded(frames: _Frames, work):
-    """Name the file and frame in errors raised while a frame is analysed."""
+    """Name the file (and, through the analysis, the frame) in errors raised while analysing."""
     try:
         work()
     except (KeyError, ValueError) as exc:
@@ -314,19 +351,42 @@ COMMANDS = {"info": _info, "runout": _runout, "impact": _impact, "segregation": 
             "packing": _packing, "fronts": _fronts, "avalanches": _avalanches}
 
 
+def _one_line_warning(message, category, filename, lineno, file=None, line=None):
+    _say(f"postprocess: warning: {message}")
+
+
 def main(argv=None) -> int:
+    with warnings.catch_warnings():
+        warnings.simplefilter("always")
+        warnings.showwarning = _one_line_warning
+        return _main(argv)
+
+
+def _say(text) -> None:
+    """One line on stderr, whatever the message holds."""
+    print(" ".join(str(text).split()), file=sys.stderr)
+
+
+def _main(argv) -> int:
     try:
         args = _parser().parse_args(argv)
         COMMANDS[args.command](args)
     except UsageError as exc:
-        print(exc, file=sys.stderr)
+        _say(exc)
         return 2
     except (DumpFormatError, ForceFileError) as exc:
-        print(f"postprocess: {exc}", file=sys.stderr)
+        _say(f"postprocess: {exc}")
         return 2
     except (ValueError, KeyError, OSError) as exc:
         message = exc.args[0] if isinstance(exc, KeyError) and exc.args else exc
-        print(f"postprocess: {message}", file=sys.stderr)
+        _say(f"postprocess: {message}")
+        return 2
+    except KeyboardInterrupt:
+        _say("postprocess: interrupted")
+        return 130
+    except Exception as exc:    # a defect of ours: still one line, never a traceback
+        _say(f"postprocess: internal error ({type(exc).__name__}: {exc}); please report it "
+             f"with the input that caused it")
         return 2
     return 0
 

@@ -15,6 +15,13 @@ string, endian and revision words, then per frame timestep, atom count,
 triclinic flag, boundary codes, box, column count, unit style, time,
 column names and chunks of doubles. The older layout without the magic
 string is read too (columns are then named ``c1``..``cN``).
+
+Several files (LAMMPS's ``dump ... dump*.txt`` writes one per frame) are
+read in time order by :class:`Trajectory`, whatever order they are given
+in: a shell glob sorts ``dump10000`` before ``dump2500``. Files are ordered
+by the TIMESTEP of their first frame, as OVITO orders wildcard files; two
+frames with the same timestep, or files whose frames overlap in time, are
+an error naming both files.
 """
 
 from __future__ import annotations
@@ -25,10 +32,13 @@ from typing import Iterator
 import numpy as np
 
 from postprocess.dump_binary import _binary_frames
+from postprocess.dump_binary import first_timestep as _binary_first_timestep
 from postprocess.dump_frame import DumpFormatError, Frame
 from postprocess.dump_text import _text_frames
+from postprocess.dump_text import first_timestep as _text_first_timestep
 
-__all__ = ["DumpFormatError", "Frame", "is_binary", "iter_frames", "read_last", "to_universe"]
+__all__ = ["DumpFormatError", "Frame", "Trajectory", "first_timestep", "is_binary", "iter_frames",
+           "read_last", "to_universe"]
 
 
 def is_binary(path: str | Path) -> bool:
@@ -41,6 +51,62 @@ def iter_frames(path: str | Path) -> Iterator[Frame]:
     if not path.is_file():
         raise DumpFormatError(f"{path}: no such file")
     return _binary_frames(path) if is_binary(path) else _text_frames(path)
+
+
+def first_timestep(path: str | Path) -> int:
+    """The timestep of a dump's first frame, from its first lines or bytes only."""
+    path = Path(path)
+    if not path.is_file():
+        raise DumpFormatError(f"{path}: no such file")
+    return _binary_first_timestep(path) if is_binary(path) else _text_first_timestep(path)
+
+
+class Trajectory:
+    """The frames of one or more dumps, in time order.
+
+    ``paths`` holds the files in the order they are read (by the timestep of
+    their first frame); while iterating, ``current`` is the file the last
+    frame came from. Frames must come in increasing timestep: a repeated
+    timestep, or files whose frames interleave in time, raise
+    :class:`DumpFormatError` naming both files.
+    """
+
+    def __init__(self, paths):
+        paths = [Path(p) for p in ([paths] if isinstance(paths, (str, Path)) else paths)]
+        if not paths:
+            raise DumpFormatError("no dump files given")
+        seen = set()
+        for p in paths:
+            if p.resolve() in seen:
+                raise DumpFormatError(f"{p}: given twice")
+            seen.add(p.resolve())
+        starts = sorted(((first_timestep(p), k, p) for k, p in enumerate(paths)))
+        for (step_a, _, a), (step_b, _, b) in zip(starts, starts[1:]):
+            if step_a == step_b:
+                raise DumpFormatError(_order_message(a, step_a, b, step_b))
+        self.paths = [p for _, _, p in starts]
+        self.current: Path | None = None
+
+    def __iter__(self) -> Iterator[Frame]:
+        previous, previous_path = None, None
+        for path in self.paths:
+            self.current = path
+            for frame in iter_frames(path):
+                if previous is not None and frame.timestep <= previous:
+                    raise DumpFormatError(_order_message(previous_path, previous, path, frame.timestep))
+                previous, previous_path = frame.timestep, path
+                yield frame
+
+
+def _order_message(first: Path, first_step: int, second: Path, second_step: int) -> str:
+    if first == second:
+        where = f"{first}: "
+    else:
+        where = f"{first} and {second}: " if first_step == second_step else \
+            f"{second} overlaps {first} in time: "
+    if first_step == second_step:
+        return f"{where}two frames at step {first_step}"
+    return f"{where}frame at step {second_step} comes after step {first_step} (frames out of time order)"
 
 
 def read_last(path: str | Path) -> Frame:

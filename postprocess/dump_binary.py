@@ -102,6 +102,23 @@ def _binary_frames(path: Path) -> Iterator[Frame]:
             data.close()
 
 
+def first_timestep(path: Path) -> int:
+    """The timestep of a binary dump's first frame, from its first bytes."""
+    with open(path, "rb") as fh:
+        head = fh.read(8 + len(MAGIC) + 16)
+    if not head:
+        raise DumpFormatError(f"{path}: empty file, no frames")
+    if len(head) < 8:
+        raise DumpFormatError(f"{path}: byte 0: file ends inside a frame")
+    (marker,) = struct.unpack_from("<q", head, 0)
+    if marker >= 0:    # the older layout starts with the timestep
+        return marker
+    at = 8 + len(MAGIC) + 8    # marker, magic, endian and revision words
+    if -marker != len(MAGIC) or head[8:8 + len(MAGIC)] != MAGIC or len(head) < at + 8:
+        raise DumpFormatError(f"{path}: byte 0: not a LAMMPS binary dump (no DUMPCUSTOM header)")
+    return struct.unpack_from("<q", head, at)[0]
+
+
 def _binary_table(data, spans, natoms: int, ncols: int) -> np.ndarray:
     """Copy the chunks at ``spans`` into a column-major (ncols, natoms) table."""
     table = np.empty((ncols, natoms), dtype=np.float64)

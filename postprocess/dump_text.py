@@ -208,11 +208,32 @@ def _text_frames(path: Path) -> Iterator[Frame]:
                 raise DumpFormatError(f"{path}:{first_line}: frame at step {step[0]} has "
                                       f"{found} values, expected {natoms} x {len(names)} "
                                       f"(truncated file?)")
-            _check_row_ends(source, path, step[0])
+            if natoms:    # an empty frame's ATOMS line was its last: nothing trails it
+                _check_row_ends(source, path, step[0])
             frames += 1
             yield Frame(timestep=step[0], box=bounds[:, :2], columns=_columns_by_id(table, names),
                         boundary=" ".join(w.decode(errors="replace") for w in (words[3:] if triclinic else words)),
                         tilt=bounds[:, 2].copy() if triclinic else None, time=time)
+    finally:
+        source.close()
+
+
+def first_timestep(path: Path) -> int:
+    """The TIMESTEP of a text dump's first frame, reading only its first lines."""
+    source = _ByteSource(path)
+    try:
+        for count in range(8):    # UNITS and TIME items may come first
+            line = source.readline()
+            if line is None:
+                if count == 0:
+                    raise DumpFormatError(f"{path}: empty file, no frames")
+                break
+            if line.startswith(b"ITEM: TIMESTEP"):
+                step = _ints(source, "a timestep")
+                if len(step) == 1:
+                    return step[0]
+                break
+        raise DumpFormatError(f"{path}: no 'ITEM: TIMESTEP' at its start; not a LAMMPS text dump")
     finally:
         source.close()
 

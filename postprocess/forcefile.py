@@ -66,28 +66,33 @@ def _is_float(word: str) -> bool:
         return False
 
 
-def force_table_from_dump(path: str | Path, columns: list[str], dt: float | None = None) -> ForceTable:
+def force_table_from_dump(paths, columns: list[str]) -> ForceTable:
     """Sum per-atom force columns of a dump frame by frame into a force table.
 
     For example the contact-force columns of ``fix wall/gran ... contacts``
-    (``f_ID[2] f_ID[3] f_ID[4]``) give the total force on that wall. The time
-    is the frame's own time, else TimeStep x ``dt`` (the table then keeps a
-    TimeStep column for :class:`postprocess.impact.Impact` to scale).
+    (``f_ID[2] f_ID[3] f_ID[4]``) give the total force on that wall. ``paths``
+    is one dump or several (one file per frame), read in time order as one
+    trajectory; a frame with no atoms has zero force. The time is the
+    frame's own time, else TimeStep x ``dt`` (the table then keeps a
+    TimeStep column for :class:`postprocess.impact.Impact` to scale). The
+    table is named after the first file.
     """
-    from postprocess.dump import iter_frames
+    from postprocess.dump import Trajectory
 
     if len(columns) != 3:
-        raise ForceFileError(f"{path}: --columns must name three per-atom force columns")
+        raise ForceFileError(f"--columns must name three per-atom force columns, got {len(columns)}")
+    trajectory = Trajectory(paths)
     rows, timed = [], True
-    for frame in iter_frames(path):
+    for frame in trajectory:
         missing = [c for c in columns if c not in frame]
         if missing:
-            raise ForceFileError(f"{path}: frame at step {frame.timestep}: no column "
+            raise ForceFileError(f"{trajectory.current}: frame at step {frame.timestep}: no column "
                                  f"'{missing[0]}'; columns are {', '.join(frame.columns)}")
         timed &= frame.time is not None
         rows.append([frame.time if frame.time is not None else 0.0, frame.timestep]
                     + [float(frame[c].sum()) for c in columns])
     data = np.array(rows)
+    path = trajectory.paths[0]
     if timed:
-        return ForceTable(path=Path(path), columns=["time", "TimeStep"] + list(columns), data=data)
-    return ForceTable(path=Path(path), columns=["TimeStep"] + list(columns), data=data[:, 1:])
+        return ForceTable(path=path, columns=["time", "TimeStep"] + list(columns), data=data)
+    return ForceTable(path=path, columns=["TimeStep"] + list(columns), data=data[:, 1:])

@@ -33,18 +33,22 @@ from scipy.spatial import ConvexHull, QhullError
 
 from postprocess.analysis import Analysis
 from postprocess.deposit import check_body_gap, main_body
-from postprocess.runout import frame_dimension
+from postprocess.particles import frame_dimension
 from postprocess.segregation import Segregation
 
 
 def power_cells(points: np.ndarray, radii: np.ndarray) -> list[np.ndarray | None]:
     """Vertices of each particle's radical-tessellation cell; None where unbounded or empty."""
     n, dim = points.shape
+    if n <= dim + 1:    # every particle lies on the hull of the set: every cell is unbounded
+        return [None] * n
     lifted = np.column_stack([points, np.einsum("ij,ij->i", points, points) - radii**2])
     try:
         hull = ConvexHull(lifted)
     except QhullError as exc:
-        raise ValueError(f"the radical tessellation failed (degenerate positions?): {exc}") from None
+        first_line = str(exc).strip().splitlines()[0]
+        raise ValueError(f"the radical tessellation failed; are the positions degenerate (all on "
+                         f"a line or plane, or coincident)? qhull says: {first_line}") from None
     lower = hull.equations[:, dim] < -1e-12
     facets = hull.simplices[lower]
     # power centre c of a facet: 2 (p_j - p_0) . c = w_j - w_0 with w = |p|^2 - r^2

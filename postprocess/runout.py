@@ -11,37 +11,31 @@ velocities, E_p,i = sum m g (h - base_level) of the initial frame.
 
 Masses come from a ``mass`` column, else from ``radius`` and ``density`` as
 discs (2-D, area pi r^2 per unit thickness) or spheres (3-D).
+
+Frames with no atoms are skipped (the first frame is the first that holds
+atoms). When the compared frames hold different atoms (a pour inserts them,
+a deck deletes or loses them), H_cm and L_cm use the atoms present in both,
+matched by id; ``atoms_compared`` says how many, and an
+:class:`~postprocess.analysis.AtomSetWarning` is issued. ``runaway_count``
+counts only those atoms too. The per-frame series (front, E_k/E_p,i) use
+each frame's own atoms.
 """
 
 from __future__ import annotations
 
 import math
+import warnings
 from collections import deque
 
 import numpy as np
 
-from postprocess.analysis import Analysis
+from postprocess.analysis import Analysis, AtomSetWarning
 from postprocess.deposit import check_body_gap, main_body
+from postprocess.particles import common_atoms, frame_dimension, particle_masses
 
 AXES = ("x", "y", "z")
 
-
-def frame_dimension(frame) -> int:
-    """2 when every z is the same (LAMMPS writes z = 0 in 2-D runs), else 3."""
-    if "z" not in frame or frame.natoms == 0:
-        return 2
-    z = frame["z"]
-    return 2 if np.all(z == z[0]) else 3
-
-
-def particle_masses(frame, density: float = 1.0, dimension: int | None = None) -> np.ndarray:
-    if "mass" in frame:
-        return frame["mass"]
-    if "radius" not in frame:
-        raise ValueError(f"frame at step {frame.timestep} has neither a mass nor a radius column")
-    r = frame["radius"]
-    dim = dimension or frame_dimension(frame)
-    return density * (math.pi * r**2 if dim == 2 else 4.0 / 3.0 * math.pi * r**3)
+__all__ = ["Runout", "frame_dimension", "particle_masses"]
 
 
 class Runout(Analysis):
@@ -78,19 +72,20 @@ class Runout(Analysis):
                          frames=tuple(frames), body_gap=check_body_gap(body_gap))
 
     def _prepare(self):
-        self._rows = []       # per frame: time, xcm, hcm, front, rear, ek, ep
+        self._rows = []       # per frame: time, front, rear, ek, ep
         self._vertical = self.vertical_axis
-        # particle snapshots of the two compared frames, for the main body
+        # particle snapshots of the two compared frames
         self._picked = {}
         self._recent = deque(maxlen=max([1] + [-k for k in self.frames if k < 0]))
 
     def _snapshot(self, frame, m, x, h):
-        if self.body_gap is None or "radius" not in frame:
-            return
+        """Keep what the compared frames need: ids, masses, positions, radii."""
         count = len(self._rows)
-        coords = np.column_stack([frame[a] for a in AXES if a in frame])
-        ids = frame["id"] if "id" in frame else np.arange(frame.natoms, dtype=float)
-        snap = {"id": ids, "m": m, "x": x, "h": h, "points": coords, "radius": frame["radius"]}
+        has_radius = "radius" in frame
+        snap = {"timestep": frame.timestep, "natoms": frame.natoms,
+                "id": frame["id"] if "id" in frame else None, "m": m, "x": x, "h": h,
+                "points": np.column_stack([frame[a] for a in AXES if a in frame]) if has_radius else None,
+                "radius": frame["radius"] if has_radius else None}
         for k in self.frames:
             if k == count:
                 self._picked[k] = snap
@@ -101,7 +96,6 @@ class Runout(Analysis):
             self._vertical = "y" if frame_dimension(frame) == 2 else "z"
         m = particle_masses(frame, self.density)
         x, h = frame[self.flow_axis], frame[self._vertical]
-        total = m.sum()
         ek = 0.0
         velocities = [c for c in ("vx", "vy", "vz") if c in frame]
         if velocities:
@@ -109,62 +103,82 @@ class Runout(Analysis):
         self._snapshot(frame, m, x, h)
         time = frame.time if frame.time is not None else frame.timestep * self.dt
         front, rear = np.percentile(x, [self.front_percentile, self.rear_percentile])
-        self._rows.append((time, float(np.dot(m, x) / total), float(np.dot(m, h) / total),
-                           float(front), float(rear), ek,
+        self._rows.append((time, float(front), float(rear), ek,
                            float(np.sum(m * self.g * (h - self.base_level)))))
 
     def _conclude(self):
         rows = np.array(self._rows)
         for index in self.frames:
             if not -len(rows) <= index < len(rows):
-                raise ValueError(f"frame index {index} is out of range for {len(rows)} frames")
-        first, last = rows[self.frames[0]], rows[self.frames[1]]
-        h_cm = abs(last[2] - first[2])
-        l_cm = abs(last[1] - first[1])
-        ep_initial = rows[0, 6]
-        ratio = rows[:, 5] / ep_initial if ep_initial > 0 else np.full(len(rows), np.nan)
+                raise ValueError(f"frame index {index} is out of range for {len(rows)} frames with atoms")
+        first, last = self._pick(self.frames[0]), self._pick(self.frames[1])
+        in_first, in_last = common_atoms(first["id"], last["id"], first["natoms"], last["natoms"])
+        compared = int(in_first.sum())
+        if compared == 0:
+            raise ValueError(f"the compared frames at steps {first['timestep']} and {last['timestep']} "
+                             f"have no atom in common")
+        if compared != first["natoms"] or compared != last["natoms"]:
+            warnings.warn(AtomSetWarning(
+                f"runout: the atoms changed between the frames at steps {first['timestep']} "
+                f"({first['natoms']} atoms) and {last['timestep']} ({last['natoms']}); H_cm and L_cm "
+                f"use the {compared} present in both, matched by id"), stacklevel=2)
+        (x0, h0), (x1, h1) = _centre(first, in_first), _centre(last, in_last)
+        h_cm, l_cm = float(abs(h1 - h0)), float(abs(x1 - x0))
+        ep_initial = rows[0, 4]
+        ratio = rows[:, 3] / ep_initial if ep_initial > 0 else np.full(len(rows), np.nan)
         peak = int(np.nanargmax(ratio)) if np.any(np.isfinite(ratio)) else 0
         stopped = np.nonzero(ratio[peak:] < self.stop_ratio)[0]
+        final = rows[self.frames[1]]
         result = {
             "H_cm": h_cm,
             "L_cm": l_cm,
-            "mu_global": h_cm / l_cm if l_cm > 0 else math.inf,
-            "front": float(last[3]),
-            "deposit_length": float(last[3] - last[4]),
+            "mu_global": _ratio(h_cm, l_cm),
+            "atoms_first": first["natoms"],
+            "atoms_last": last["natoms"],
+            "atoms_compared": compared,
+            "front": float(final[1]),
+            "deposit_length": float(final[1] - final[2]),
             "stop_time": float(rows[peak + stopped[0], 0]) if stopped.size else None,
             "time": rows[:, 0].tolist(),
-            "front_series": rows[:, 3].tolist(),
+            "front_series": rows[:, 1].tolist(),
             "ek_over_ep_initial": ratio.tolist(),
             "vertical_axis": self._vertical,
         }
-        result.update(self._body_runout(len(rows)))
+        result.update(self._body_runout(first, last, in_first, in_last))
         return result
 
-    def _pick(self, k, count):
-        if k >= 0:
-            return self._picked.get(k)
-        return self._recent[k] if -k <= min(len(self._recent), count) else None
+    def _pick(self, k):
+        return self._picked[k] if k >= 0 else self._recent[k]
 
-    def _body_runout(self, count):
-        """mu = H_cm / L_cm of the last frame's main body (the same particles in both frames)."""
-        none = {"H_cm_body": None, "L_cm_body": None, "mu_body": None,
-                "body_count": None, "runaway_count": None}
-        first, last = self._pick(self.frames[0], count), self._pick(self.frames[1], count)
-        if first is None or last is None:
-            return none
+    def _body_runout(self, first, last, in_first, in_last):
+        """mu = H_cm / L_cm of the last frame's main body, over the atoms of both frames."""
+        if self.body_gap is None or first["radius"] is None or last["radius"] is None:
+            return {"H_cm_body": None, "L_cm_body": None, "mu_body": None,
+                    "body_count": None, "runaway_count": None}
         body = main_body(last["points"], last["radius"], last["m"], self.body_gap)
-        ids = last["id"][body]
-        in_first = np.isin(first["id"], ids)
-        in_last = np.isin(last["id"], first["id"][in_first])
-        if not in_first.any():
-            return none
-
-        def centre(s, sel):
-            w = s["m"][sel]
-            return np.dot(w, s["x"][sel]) / w.sum(), np.dot(w, s["h"][sel]) / w.sum()
-
-        (x0, h0), (x1, h1) = centre(first, in_first), centre(last, in_last)
-        h_cm, l_cm = float(abs(h1 - h0)), float(abs(x1 - x0))
+        # the compared atoms come in the same order in both frames
+        body_last = body & in_last
+        body_first = np.zeros_like(in_first)
+        body_first[np.flatnonzero(in_first)[body[in_last]]] = True
+        count = int(body_last.sum())
+        if count == 0:
+            h_cm = l_cm = math.nan
+        else:
+            (x0, h0), (x1, h1) = _centre(first, body_first), _centre(last, body_last)
+            h_cm, l_cm = float(abs(h1 - h0)), float(abs(x1 - x0))
         return {"H_cm_body": h_cm, "L_cm_body": l_cm,
-                "mu_body": h_cm / l_cm if l_cm > 0 else math.inf,
-                "body_count": int(in_last.sum()), "runaway_count": int(len(body) - in_last.sum())}
+                "mu_body": _ratio(h_cm, l_cm),
+                "body_count": count, "runaway_count": int(in_last.sum()) - count}
+
+
+def _ratio(h_cm: float, l_cm: float) -> float:
+    """H/L; inf for a drop with no runout, NaN (null in JSON) when nothing moved."""
+    if l_cm > 0:
+        return h_cm / l_cm
+    return math.inf if h_cm > 0 else math.nan
+
+
+def _centre(snap, selected):
+    """Mass-weighted centre (flow, height) of the selected particles of a snapshot."""
+    w = snap["m"][selected]
+    return np.dot(w, snap["x"][selected]) / w.sum(), np.dot(w, snap["h"][selected]) / w.sum()

@@ -22,7 +22,7 @@ import math
 import numpy as np
 
 from postprocess.analysis import Analysis
-from postprocess.runout import frame_dimension
+from postprocess.particles import frame_dimension
 
 
 def _disc_area_below(level, centre, r):
@@ -91,7 +91,7 @@ class Segregation(Analysis):
         threshold = self.threshold or self.split_threshold(radius)
         small = radius < threshold
         if not small.any() or small.all():
-            raise ValueError(f"frame at step {frame.timestep}: radius threshold {threshold:g} "
+            raise ValueError(f"radius threshold {threshold:g} "
                              f"leaves one class empty")
         d_small = 2.0 * radius[small].mean()
         layer = self.layer or d_small / 4.0

@@ -6,7 +6,7 @@ import math
 import numpy as np
 import pytest
 
-from postprocess.dump import iter_frames, read_last
+from postprocess.dump import Trajectory, iter_frames, read_last
 from postprocess.runout import Runout
 from workflows.deck_runner import DeckError, run_deck
 
@@ -28,6 +28,9 @@ def test_tiny_bidisperse_runs_and_flows(out, nprocs):
     initial, final = read_last(out / "dump.initial"), read_last(out / "dump.final")
     n_large, n_small = round(0.4 * 25), round(0.6 * 25 * 9)
     assert initial.natoms == final.natoms == n_large + n_small
+    # the released deposit is written at step 0, so time order puts it first
+    assert initial.timestep == 0 < final.timestep
+    assert [f.timestep for f in Trajectory([out / "dump.final", out / "dump.initial"])] == [0, final.timestep]
     assert np.sum(final["type"] == 2) == n_small
     # the deposit rests on the bed, not through it, with wall overlaps under the
     # study's bound of 10 % of d_s (tiny's k_L / 10 gives 2-7 %)

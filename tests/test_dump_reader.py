@@ -194,7 +194,7 @@ def test_missing_file(tmp_path):
 def test_missing_column_names_the_columns(tmp_path):
     path = tmp_path / "d.txt"
     path.write_text(frame_text(3, [(1, 1, 0.1, 0.2)]))
-    with pytest.raises(KeyError, match="no column 'vx' in frame at step 3; columns are id, type, x, y"):
+    with pytest.raises(KeyError, match="no column 'vx'; columns are id, type, x, y"):
         read_last(path)["vx"]
 
 

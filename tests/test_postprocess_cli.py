@@ -90,6 +90,8 @@ def bad_cases(tmp):
     empty.write_text("")
     noradius = tmp / "noradius.txt"
     noradius.write_text(dump_text([(0, [(1, 1, 0, 0, 0)])], columns="id type x y z"))
+    later = tmp / "later_noradius.txt"
+    later.write_text(dump_text([(10, [(1, 1, 0, 0, 0)])], columns="id type x y z"))
     good = tmp / "good.txt"
     good.write_text(dump_text([(0, [(1, 1, 0, 0, 0, 0, 0, 0.5), (2, 1, 1, 1, 0, 0, 0, 1)])]))
     mono = tmp / "mono.txt"
@@ -108,9 +110,12 @@ def bad_cases(tmp):
         ("non-numeric field", ["runout", str(nonnum)] + out, "nonnum.txt:10: 'x1' is not a number"),
         ("empty file", ["info", str(empty)], "empty.txt: empty file, no frames"),
         ("missing column", ["segregation", str(noradius)] + out,
-         "noradius.txt: frame at step 0: no column 'radius' in frame at step 0"),
-        ("mismatched files", ["runout", str(good), str(noradius)] + out,
-         "noradius.txt: frame at step 0: frame at step 0 has neither a mass nor a radius column"),
+         "noradius.txt: frame at step 0: no column 'radius'; columns are id, type, x, y, z"),
+        ("mismatched files", ["runout", str(later), str(good)] + out,
+         "later_noradius.txt: frame at step 10: neither a mass nor a radius column; "
+         "columns are id, type, x, y, z"),
+        ("same timestep in two files", ["runout", str(good), str(noradius)] + out,
+         "good.txt and " + str(noradius) + ": two frames at step 0"),
         ("unknown option", ["runout", str(good), "--frobnicate"] + out, "unrecognized arguments: --frobnicate"),
         ("unknown analysis", ["fronts2", str(good)], "invalid choice: 'fronts2'"),
         ("one size only", ["segregation", str(mono)] + out, "all particles have the same radius"),
@@ -135,7 +140,7 @@ def bad_cases(tmp):
 
 
 
-@pytest.mark.parametrize("index", range(18))
+@pytest.mark.parametrize("index", range(19))
 def test_bad_input_exits_2_with_one_line_and_no_output(tmp_path, capsys, index):
     name, argv, message = bad_cases(tmp_path)[index]
     assert main(argv) == 2, name

@@ -151,12 +151,16 @@ def _analyse(run_dir: Path, analyses: list[dict]) -> dict:
         else:
             import importlib
 
-            from postprocess.dump import iter_frames
+            from postprocess.dump import Trajectory, iter_frames
 
             module, cls = ANALYSES[a["name"]].split(":")
             analysis = getattr(importlib.import_module(module), cls)(**a.get("params", {}))
-            files = _files(run_dir, a.get("files", "dump*"))
-            result = analysis.run(f for path in files for f in iter_frames(path)).results
+            pattern = a.get("files", "dump*")
+            files = _files(run_dir, pattern)
+            # a list of names is read in the order given; a glob's matches in time order
+            frames = (f for path in files for f in iter_frames(path)) if isinstance(pattern, list) \
+                else Trajectory(files)
+            result = analysis.run(frames).results
         for key in a["keys"]:
             scalars[key] = result[key]
     return scalars
