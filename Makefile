@@ -6,7 +6,7 @@ VENV    := .venv
 VPY     := $(VENV)/bin/python
 STAMP   := $(VENV)/.installed
 NP      ?= 2
-FASTPARSE := postprocess/_native/libgafastparse.so
+FASTPARSE := postprocess/io/_native/libgafastparse.so
 
 SWEEP   ?= workflows/sweeps/bidisperse_coarse.toml
 
@@ -26,8 +26,8 @@ $(STAMP): pyproject.toml requirements.lock
 plugins: $(STAMP) $(FASTPARSE)
 	@$(MAKE) --no-print-directory -s -C lammps_plugins VENV=../$(VENV) all
 
-# native number parser of the dump reader (postprocess/_fastparse.py)
-$(FASTPARSE): postprocess/_native/fastparse.cpp
+# native number parser of the dump reader (postprocess/io/fastparse.py)
+$(FASTPARSE): postprocess/io/_native/fastparse.cpp
 	g++ -std=c++17 -O3 -fPIC -shared -pthread -o $@.tmp $< && mv $@.tmp $@
 
 test: setup

@@ -27,7 +27,7 @@ sys.path.insert(0, str(ROOT))
 
 import numpy as np  # noqa: E402
 
-from postprocess.dump import read_last  # noqa: E402
+from postprocess.io.dump import read_last  # noqa: E402
 from postprocess.runout import Runout  # noqa: E402
 from workflows.deck_runner import DeckError, run_deck  # noqa: E402
 

@@ -1,4 +1,4 @@
-"""Dump-reading speed: postprocess.dump against MDAnalysis, np.loadtxt and OVITO.
+"""Dump-reading speed: postprocess.io.dump against MDAnalysis, np.loadtxt and OVITO.
 
 Writes 32,000 atoms x 50 frames as text and binary with LAMMPS
 (bench/in.dump_frames), then times a full pass over every frame with each
@@ -21,7 +21,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from postprocess.dump import iter_frames  # noqa: E402
+from postprocess.io.dump import iter_frames  # noqa: E402
 from workflows.deck_runner import run_deck  # noqa: E402
 
 
@@ -85,7 +85,7 @@ def main(argv=None) -> int:
         out = Path(tmp)
         run_deck("bench/in.dump_frames", out, {})
         text, binary = out / "dump.txt", out / "dump.bin"
-        cases = [("postprocess.dump text", ours, text), ("postprocess.dump binary", ours, binary),
+        cases = [("postprocess.io.dump text", ours, text), ("postprocess.io.dump binary", ours, binary),
                  ("np.loadtxt per frame", loadtxt, text), ("MDAnalysis LAMMPSDUMP", mdanalysis, text)]
         try:
             import ovito.io  # noqa: F401

@@ -23,7 +23,6 @@ import argparse
 import json
 import math
 import sys
-import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -31,8 +30,8 @@ sys.path.insert(0, str(ROOT))
 
 import numpy as np  # noqa: E402
 
-from postprocess.dump import read_last  # noqa: E402
-from postprocess.forcefile import read_force_file  # noqa: E402
+from postprocess.io.dump import read_last  # noqa: E402
+from postprocess.io.forcefile import read_force_file  # noqa: E402
 from postprocess.impact import decompose  # noqa: E402
 from workflows.deck_runner import DeckError, run_deck  # noqa: E402
 

@@ -26,7 +26,7 @@ import numpy as np
 from scipy.signal import find_peaks
 from scipy.spatial import Delaunay, QhullError
 
-from postprocess.analysis import Analysis
+from postprocess.analysis import Analysis, Param
 
 
 def alpha_shape(points: np.ndarray, alpha: float) -> tuple[float, np.ndarray]:
@@ -84,26 +84,47 @@ def repose_and_stability(angles, prominence=2.0):
 class Avalanches(Analysis):
     """Mobile set, avalanche statistics and surface angle per frame of a 2-D drum run.
 
-    Parameters: ``centre`` (drum axis, 2 values), ``omega`` (drum angular
-    velocity, rad/s, counter-clockwise positive), ``drum_radius`` (needed for
-    the surface angle; None skips it), ``vthresh`` (0.05), ``alpha`` (three
-    mean radii), ``wall_clearance`` (two mean diameters), ``cycle_prominence``
-    (2 degrees).
+    Results: ``n_max``, the angles of repose and marginal stability (with
+    their scatter) when a drum radius is given and the series has avalanche
+    cycles (else None and a ``note``); ``series`` (per frame: timestep,
+    time, mobile, n_over_nmax, com_height, speed, density, surface_angle).
     """
 
     name = "avalanches"
+    summary = "drum avalanches, surface angle, angles of repose and marginal stability (study 002)"
+    params = (
+        Param("centre", (0.0, 0.0), "the drum axis", nargs=2, metavar=("CX", "CY")),
+        Param("omega", 0.0, "drum angular velocity [rad/s], counter-clockwise positive"),
+        Param("drum_radius", None, "drum radius; needed for the surface angle"),
+        Param("vthresh", 0.05, "speed relative to the drum above which a particle is mobile "
+                               "(the study's 0.05 m/s)"),
+        Param("alpha", None, "alpha-shape radius (default three mean radii)"),
+        Param("wall_clearance", None, "surface particles nearer the wall than this are left out "
+                                      "(default two mean diameters)"),
+        Param("cycle_prominence", 2.0, "least prominence, in degrees, of a surface-angle cycle"),
+    )
+    scalars = ("angle_of_repose", "angle_of_marginal_stability", "angle_of_repose_std",
+               "angle_of_marginal_stability_std", "n_max")
+    series_columns = ("timestep", "mobile", "n_over_nmax", "com_height", "speed", "density", "surface_angle")
 
-    def __init__(self, centre=(0.0, 0.0), omega=0.0, drum_radius=None, vthresh=0.05, alpha=None,
-                 wall_clearance=None, cycle_prominence=2.0):
-        if len(centre) != 2:
-            raise ValueError(f"centre must be two coordinates, got {centre!r}")
-        if vthresh < 0:
-            raise ValueError(f"vthresh must be >= 0, got {vthresh}")
-        if drum_radius is not None and drum_radius <= 0:
-            raise ValueError(f"drum_radius must be > 0, got {drum_radius}")
-        super().__init__(centre=tuple(float(c) for c in centre), omega=float(omega),
-                         drum_radius=drum_radius, vthresh=vthresh, alpha=alpha,
-                         wall_clearance=wall_clearance, cycle_prominence=cycle_prominence)
+    def _check(self, values):
+        if len(values["centre"]) != 2:
+            raise ValueError(f"centre must be two coordinates, got {values['centre']!r}")
+        if values["vthresh"] < 0:
+            raise ValueError(f"vthresh must be >= 0, got {values['vthresh']}")
+        if values["drum_radius"] is not None and values["drum_radius"] <= 0:
+            raise ValueError(f"drum_radius must be > 0, got {values['drum_radius']}")
+        values["centre"] = tuple(float(c) for c in values["centre"])
+        values["omega"] = float(values["omega"])
+        return values
+
+    def report(self):
+        r = self.results
+        text = f"frames = {len(r['series'])}, n_max = {r['n_max']}"
+        if r.get("angle_of_repose") is not None:
+            text = (f"angle_of_repose = {r['angle_of_repose']:.4g}, angle_of_marginal_stability = "
+                    f"{r['angle_of_marginal_stability']:.4g}\n") + text
+        return text
 
     def _prepare(self):
         self._frames = []
@@ -134,7 +155,9 @@ class Avalanches(Analysis):
         n_max = max(f["mobile"] for f in self._frames)
         for f in self._frames:
             f["n_over_nmax"] = f["mobile"] / n_max if n_max else 0.0
-        out = {"frames": self._frames, "n_max": n_max}
+        out = {"series": self._frames, "n_max": n_max, "angle_of_repose": None,
+               "angle_of_marginal_stability": None, "angle_of_repose_std": None,
+               "angle_of_marginal_stability_std": None}
         angles = [f["surface_angle"] for f in self._frames if f["surface_angle"] is not None]
         if angles:
             try:
@@ -142,5 +165,5 @@ class Avalanches(Analysis):
                 out.update(angle_of_repose=phi_r, angle_of_marginal_stability=phi_ms,
                            angle_of_repose_std=sd_r, angle_of_marginal_stability_std=sd_ms)
             except ValueError as exc:
-                out.update(angle_of_repose=None, angle_of_marginal_stability=None, note=str(exc))
+                out.update(note=str(exc))
         return out

@@ -45,13 +45,6 @@ def linked_pairs(points: np.ndarray, radii: np.ndarray, link_gap: float) -> tupl
     return i[linked], j[linked]
 
 
-def check_body_gap(body_gap):
-    """An analysis's ``body_gap``: a link gap >= 0, or None for every particle."""
-    if body_gap is not None and not body_gap >= 0:
-        raise ValueError(f"body_gap must be >= 0 or None, got {body_gap!r}")
-    return body_gap
-
-
 def main_body(points, radii, masses=None, link_gap: float = 0.5) -> np.ndarray:
     """Boolean mask of the particles in the linked cluster of largest mass."""
     if link_gap < 0:

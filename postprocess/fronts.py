@@ -25,7 +25,8 @@ from __future__ import annotations
 import numpy as np
 from scipy.signal import find_peaks
 
-from postprocess.analysis import Analysis
+from postprocess.analysis import Analysis, Param
+from postprocess.params import axis
 
 
 def front_line(across, along, radius, bin_width):
@@ -109,28 +110,47 @@ def velocity_field(across, along, v_across, v_along, grid):
 class Fronts(Analysis):
     """Front line, heads, wavelength and internal flow of each frame of a 2-D slope run.
 
-    Parameters: ``across_axis`` (x), ``along_axis`` (y), ``downstream`` (-1:
-    the flow runs toward -y as in study 000; +1 toward +y), ``bin_width`` and
-    ``prominence`` (default one mean diameter), ``grid`` ((nx, ny) cells of
-    the velocity field, default (20, 20)).
+    Results: the last frame's scalars, ``positions`` and ``front`` (its
+    front line), ``heads`` (width, thickness, particles of each) and
+    ``velocity_field`` (when the dump has velocities); ``series`` (per
+    frame: timestep, front_mean, head_count, wavelength).
     """
 
     name = "fronts"
+    summary = "front line, heads, wavelength, internal flow (study 000)"
+    params = (
+        axis("across_axis", "x", "the cross-slope axis"),
+        axis("along_axis", "y", "the down-slope axis"),
+        Param("downstream", -1, "flow direction along the along-axis (study 000: -1)", parse=int,
+              choices=(-1, 1)),
+        Param("bin_width", None, "strip width of the front line (default one mean diameter)"),
+        Param("prominence", None, "least prominence of a head (default one mean diameter)"),
+        Param("grid", (20, 20), "cells of the velocity field", parse=int, nargs=2, metavar=("NX", "NY")),
+    )
+    scalars = ("head_count", "wavelength", "front_mean")
+    series_columns = ("timestep", "front_mean", "head_count", "wavelength")
+    has_plot = True
 
-    def __init__(self, across_axis="x", along_axis="y", downstream=-1, bin_width=None,
-                 prominence=None, grid=(20, 20)):
-        if across_axis not in ("x", "y", "z") or along_axis not in ("x", "y", "z") or across_axis == along_axis:
+    def _check(self, values):
+        if values["across_axis"] == values["along_axis"]:
             raise ValueError(f"across_axis and along_axis must be two different axes of x, y, z, "
-                             f"got {across_axis!r}, {along_axis!r}")
-        if downstream not in (-1, 1):
-            raise ValueError(f"downstream must be -1 or 1, got {downstream!r}")
-        if len(grid) != 2 or min(grid) < 2:
-            raise ValueError(f"grid must be two cell counts >= 2, got {grid!r}")
-        for name, value in (("bin_width", bin_width), ("prominence", prominence)):
-            if value is not None and value <= 0:
-                raise ValueError(f"{name} must be > 0, got {value}")
-        super().__init__(across_axis=across_axis, along_axis=along_axis, downstream=downstream,
-                         bin_width=bin_width, prominence=prominence, grid=tuple(grid))
+                             f"got {values['across_axis']!r}, {values['along_axis']!r}")
+        if len(values["grid"]) != 2 or min(values["grid"]) < 2:
+            raise ValueError(f"grid must be two cell counts >= 2, got {values['grid']!r}")
+        for name in ("bin_width", "prominence"):
+            if values[name] is not None and values[name] <= 0:
+                raise ValueError(f"{name} must be > 0, got {values[name]}")
+        return values
+
+    def report(self):
+        r = self.results
+        wavelength = f"{r['wavelength']:.6g}" if r["wavelength"] is not None else "none"
+        return f"heads = {r['head_count']}, wavelength = {wavelength}"
+
+    def plot(self, path, last_frame):
+        from postprocess.plots import deposit_map
+
+        deposit_map(last_frame, self.across_axis, self.along_axis, path)
 
     def _prepare(self):
         self._frames = []

@@ -12,8 +12,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from postprocess.analysis import Analysis
-from postprocess.forcefile import ForceFileError, ForceTable
+from postprocess.analysis import REQUIRED, Analysis, Param
+from postprocess.io.forcefile import ForceFileError, ForceTable
 
 
 def decompose(force: np.ndarray, normal) -> tuple[np.ndarray, np.ndarray]:
@@ -28,24 +28,65 @@ def decompose(force: np.ndarray, normal) -> tuple[np.ndarray, np.ndarray]:
     return fn, fs
 
 
+def parse_columns(text: str) -> tuple[str, ...]:
+    """Command-line text of ``columns``: names separated by commas."""
+    return tuple(c.strip() for c in text.split(","))
+
+
 class Impact(Analysis):
     """Normal/shear decomposition of one or more obstacles' force series.
 
-    Parameters: ``normal`` (3-vector), ``columns`` (three force column names;
-    default the last three), ``dt`` (time per TimeStep when the table has no
-    ``time`` column). Frames are :class:`ForceTable` objects, one per obstacle.
+    Frames are :class:`ForceTable` objects, one per obstacle (a force file,
+    or a dump's per-atom force columns summed frame by frame). Results: the
+    first obstacle's scalars at the top level; ``obstacles`` (per obstacle:
+    file, force columns, scalars, and its time, normal and shear series);
+    ``series`` (every obstacle's samples in turn: obstacle, time, normal,
+    shear); ``normal_vector``.
     """
 
     name = "impact"
+    summary = "normal and shear impact force on an obstacle (study 001, eq. 4)"
+    params = (
+        Param("normal", REQUIRED, "the plate's normal", nargs=3, metavar=("NX", "NY", "NZ")),
+        Param("columns", None, "three force columns, comma-separated (default the last three)",
+              parse=parse_columns),
+        Param("dt", None, "time per TimeStep, for tables without a time column"),
+    )
+    scalars = ("peak_normal", "peak_shear", "time_of_peak", "impulse_normal")
+    series_columns = ("obstacle", "time", "normal", "shear")
+    has_plot = True
+    # how the command line reads its files: force tables, or dumps with --dump
+    input_params = (Param("dump", False, "the files are dumps: sum the per-atom --columns in each frame",
+                          parse=None),)
 
-    def __init__(self, normal, columns=None, dt=None):
-        decompose(np.zeros((1, 3)), normal)    # validates the normal
-        if columns is not None and len(columns) != 3:
-            raise ValueError(f"columns must name three force components, got {columns!r}")
-        if dt is not None and dt <= 0:
-            raise ValueError(f"dt must be > 0, got {dt}")
-        super().__init__(normal=tuple(float(v) for v in normal),
-                         columns=tuple(columns) if columns else None, dt=dt)
+    def _check(self, values):
+        decompose(np.zeros((1, 3)), values["normal"])    # validates the normal
+        if values["columns"] is not None and len(values["columns"]) != 3:
+            raise ValueError(f"columns must name three force components, got {values['columns']!r}")
+        if values["dt"] is not None and values["dt"] <= 0:
+            raise ValueError(f"dt must be > 0, got {values['dt']}")
+        values["normal"] = tuple(float(v) for v in values["normal"])
+        return values
+
+    @classmethod
+    def open_inputs(cls, paths, options, params):
+        from postprocess.io.forcefile import force_table_from_dump, read_force_file
+
+        if options.get("dump"):
+            if not params.get("columns"):
+                raise ValueError("--dump needs --columns naming three per-atom columns")
+            return [force_table_from_dump(paths, list(params["columns"]))]
+        return [read_force_file(p) for p in paths]
+
+    def report(self):
+        return "\n".join(f"{name}: peak_normal = {o['peak_normal']:.6g} at t = {o['time_of_peak']:.6g}, "
+                         f"peak_shear = {o['peak_shear']:.6g}, impulse_normal = {o['impulse_normal']:.6g}"
+                         for name, o in self.results["obstacles"].items())
+
+    def plot(self, path, last_frame):
+        from postprocess.plots import force_time
+
+        force_time(self.results["obstacles"], path)
 
     def _prepare(self):
         self._obstacles = {}
@@ -84,4 +125,9 @@ class Impact(Analysis):
         }
 
     def _conclude(self):
-        return {"normal_vector": list(self.normal), "obstacles": self._obstacles}
+        first = next(iter(self._obstacles.values()))
+        series = [{"obstacle": name, "time": t, "normal": fn, "shear": fs}
+                  for name, o in self._obstacles.items()
+                  for t, fn, fs in zip(o["time"], o["normal"], o["shear"])]
+        return {**{k: first[k] for k in self.scalars}, "normal_vector": list(self.normal),
+                "obstacles": self._obstacles, "series": series}

@@ -31,10 +31,11 @@ import math
 import numpy as np
 from scipy.spatial import ConvexHull, QhullError
 
-from postprocess.analysis import Analysis
-from postprocess.deposit import check_body_gap, main_body
-from postprocess.particles import frame_dimension
-from postprocess.segregation import Segregation
+from postprocess.analysis import Analysis, Param
+from postprocess.deposit import main_body
+from postprocess.params import (BODY_GAP, FRONT_PERCENTILE, REAR_PERCENTILE, THRESHOLD, axis,
+                                check_body_gap, check_percentiles)
+from postprocess.particles import frame_dimension, split_threshold
 
 
 def power_cells(points: np.ndarray, radii: np.ndarray) -> list[np.ndarray | None]:
@@ -140,31 +141,55 @@ def basal_small(flow, height, radius, small) -> np.ndarray:
     return small & (height < np.interp(flow, at, level))
 
 
+def parse_basal_compactness(text: str):
+    """Command-line text of ``basal_compactness``: a number, or 'measured'."""
+    if text == "measured":
+        return text
+    try:
+        return float(text)
+    except ValueError:
+        raise ValueError(f"must be a number or 'measured', got '{text}'") from None
+
+
 class Packing(Analysis):
     """Compactness, basal-layer thickness h_layer and basal angular velocity per frame.
 
-    Parameters: ``flow_axis`` (x), ``normal_axis`` (y in 2-D dumps, z in 3-D),
-    ``threshold`` (radius splitting small from large; default automatic),
-    ``basal_compactness`` (C of eq. 4.1: a number, default 0.78, or
-    ``'measured'``), ``front_percentile``/``rear_percentile`` (99/1, for L),
-    ``body_gap`` (link gap of the main body, default 0.5; None: every particle).
+    Results: the last frame's scalars and per-particle ``compactness``;
+    ``series`` (per frame: timestep, mean_compactness, h_layer,
+    basal_omega).
     """
 
     name = "packing"
+    summary = "radical Voronoi compactness, basal layer h_layer (study 003, eq. 4.1)"
+    params = (
+        axis("flow_axis", "x", "the flow direction"),
+        axis("normal_axis", None, "the slope normal (default y in 2-D dumps, z in 3-D)"),
+        THRESHOLD,
+        Param("basal_compactness", 0.78, "C of eq. 4.1: a number (the study's 0.78) or 'measured'",
+              parse=parse_basal_compactness),
+        FRONT_PERCENTILE,
+        REAR_PERCENTILE,
+        BODY_GAP,
+    )
+    scalars = ("mean_compactness", "bounded_cells", "h_layer", "h_layer_over_ds", "basal_count",
+               "runaway_count", "deposit_length", "basal_compactness", "basal_omega", "threshold")
+    series_columns = ("timestep", "mean_compactness", "h_layer", "basal_omega")
 
-    def __init__(self, flow_axis="x", normal_axis=None, threshold=None, basal_compactness=0.78,
-                 front_percentile=99.0, rear_percentile=1.0, body_gap=0.5):
-        if flow_axis not in ("x", "y", "z"):
-            raise ValueError(f"flow_axis must be one of x, y, z, got {flow_axis!r}")
-        if normal_axis is not None and (normal_axis not in ("x", "y", "z") or normal_axis == flow_axis):
-            raise ValueError(f"normal_axis must be one of x, y, z and differ from flow_axis, got {normal_axis!r}")
-        if basal_compactness != "measured" and not (0 < float(basal_compactness) <= 1):
-            raise ValueError(f"basal_compactness must be in (0, 1] or 'measured', got {basal_compactness!r}")
-        if not 0.0 <= rear_percentile < front_percentile <= 100.0:
-            raise ValueError("need 0 <= rear_percentile < front_percentile <= 100")
-        super().__init__(flow_axis=flow_axis, normal_axis=normal_axis, threshold=threshold,
-                         basal_compactness=basal_compactness, front_percentile=front_percentile,
-                         rear_percentile=rear_percentile, body_gap=check_body_gap(body_gap))
+    def _check(self, values):
+        if values["normal_axis"] == values["flow_axis"]:
+            raise ValueError(f"normal_axis must be one of x, y, z and differ from flow_axis, "
+                             f"got {values['normal_axis']!r}")
+        c = values["basal_compactness"]
+        if c != "measured" and not (isinstance(c, (int, float)) and 0 < float(c) <= 1):
+            raise ValueError(f"basal_compactness must be in (0, 1] or 'measured', got {c!r}")
+        check_percentiles(values)
+        values["body_gap"] = check_body_gap(values["body_gap"])
+        return values
+
+    def report(self):
+        r = self.results
+        return (f"mean_compactness = {r['mean_compactness']:.6g}"
+                + (f", h_layer = {r['h_layer']:.6g}" if r.get("h_layer") is not None else ""))
 
     def _prepare(self):
         self._frames = []
@@ -181,7 +206,7 @@ class Packing(Analysis):
         mean = float(own[bounded].sum() / (own[bounded] / c[bounded]).sum()) if bounded.any() else math.nan
         result = {"timestep": frame.timestep, "mean_compactness": mean,
                   "bounded_cells": int(bounded.sum()), "compactness": c.tolist()}
-        threshold = self.threshold or (Segregation.split_threshold(radius)
+        threshold = self.threshold or (split_threshold(radius)
                                        if np.unique(radius).size > 1 else None)
         if threshold is not None:
             small = radius < threshold

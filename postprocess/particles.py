@@ -26,6 +26,15 @@ def particle_masses(frame, density: float = 1.0, dimension: int | None = None) -
     return density * (math.pi * r**2 if dim == 2 else 4.0 / 3.0 * math.pi * r**3)
 
 
+def split_threshold(radius) -> float:
+    """The radius splitting small from large beads: the middle of the widest gap in the sorted radii."""
+    r = np.unique(radius)
+    if r.size < 2:
+        raise ValueError("all particles have the same radius: no small and large classes")
+    k = int(np.argmax(np.diff(r)))
+    return float(0.5 * (r[k] + r[k + 1]))
+
+
 def common_atoms(first_ids, last_ids, first_count: int, last_count: int) -> tuple[np.ndarray, np.ndarray]:
     """Masks of the atoms present in both of two frames, matched by id.
 

@@ -12,7 +12,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from postprocess.output import save_figure  # noqa: E402
+from postprocess.io.output import save_figure  # noqa: E402
 
 SPEED_BAND_COLOURS = ["#00008b", "#87cefa", "#2e8b57", "#ffd700", "#d62728"]
 

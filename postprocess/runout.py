@@ -29,50 +29,69 @@ from collections import deque
 
 import numpy as np
 
-from postprocess.analysis import Analysis, AtomSetWarning
-from postprocess.deposit import check_body_gap, main_body
+from postprocess.analysis import Analysis, AtomSetWarning, Param
+from postprocess.deposit import main_body
+from postprocess.params import (AXES, BODY_GAP, FRONT_PERCENTILE, REAR_PERCENTILE, axis, check_body_gap,
+                                check_percentiles)
 from postprocess.particles import common_atoms, frame_dimension, particle_masses
-
-AXES = ("x", "y", "z")
-
-__all__ = ["Runout", "frame_dimension", "particle_masses"]
 
 
 class Runout(Analysis):
     """Centre-of-mass runout between two frames and the kinetic-energy history.
 
-    Parameters: ``flow_axis`` (default x), ``vertical_axis`` (default y in
-    2-D dumps, z in 3-D), ``g`` (gravity, default 9.81; 1 in the study's
-    dimensionless units), ``base_level`` (height of zero potential energy),
-    ``dt`` (time per timestep when frames carry no time), ``front_percentile``
-    (99), ``rear_percentile`` (1), ``stop_ratio`` (E_k/E_p,i below which the
-    flow counts as stopped, 1e-4), ``density`` (for masses from radii),
-    ``frames`` ((first, last) indices, default (0, -1)), ``body_gap`` (the
-    link gap of :func:`postprocess.deposit.main_body` in units of the smaller
-    diameter, default 0.5; None: no ``mu_body``).
+    Results: the scalars below; ``series`` (per frame: timestep, time,
+    front, ek_over_ep_initial); ``vertical_axis``. ``front`` and
+    ``deposit_length`` are the last compared frame's.
     """
 
     name = "runout"
+    summary = "centre-of-mass runout, mu = H_cm/L_cm, front, stop time (study 003, eq. 3.1)"
+    params = (
+        axis("flow_axis", "x", "the flow direction"),
+        axis("vertical_axis", None, "the height axis (default y in 2-D dumps, z in 3-D)"),
+        Param("g", 9.81, "gravity (1 in study 003's dimensionless units)"),
+        Param("base_level", 0.0, "height of zero potential energy"),
+        Param("dt", 1.0, "time per timestep, for frames that carry no time"),
+        FRONT_PERCENTILE,
+        REAR_PERCENTILE,
+        Param("stop_ratio", 1e-4, "E_k/E_p,i below which the flow counts as stopped"),
+        Param("density", 1.0, "particle density, for masses from radii"),
+        Param("frames", (0, -1), "indices (among frames with atoms) of the two compared frames",
+              parse=int, nargs=2, metavar=("FIRST", "LAST")),
+        BODY_GAP,
+    )
+    scalars = ("mu_global", "H_cm", "L_cm", "mu_body", "H_cm_body", "L_cm_body", "body_count",
+               "runaway_count", "front", "deposit_length", "stop_time", "atoms_first", "atoms_last",
+               "atoms_compared")
+    series_columns = ("timestep", "time", "front", "ek_over_ep_initial")
+    has_plot = True
 
-    def __init__(self, flow_axis="x", vertical_axis=None, g=9.81, base_level=0.0, dt=1.0,
-                 front_percentile=99.0, rear_percentile=1.0, stop_ratio=1e-4, density=1.0,
-                 frames=(0, -1), body_gap=0.5):
-        if flow_axis not in AXES:
-            raise ValueError(f"flow_axis must be one of x, y, z, got {flow_axis!r}")
-        if vertical_axis is not None and (vertical_axis not in AXES or vertical_axis == flow_axis):
+    def _check(self, values):
+        if values["vertical_axis"] == values["flow_axis"]:
             raise ValueError(f"vertical_axis must be one of x, y, z and differ from flow_axis, "
-                             f"got {vertical_axis!r}")
-        if not 0.0 <= rear_percentile < front_percentile <= 100.0:
-            raise ValueError("need 0 <= rear_percentile < front_percentile <= 100")
-        if g <= 0 or dt <= 0 or stop_ratio <= 0 or density <= 0:
+                             f"got {values['vertical_axis']!r}")
+        check_percentiles(values)
+        if not min(values[k] for k in ("g", "dt", "stop_ratio", "density")) > 0:
             raise ValueError("g, dt, stop_ratio and density must be > 0")
-        super().__init__(flow_axis=flow_axis, vertical_axis=vertical_axis, g=g,
-                         base_level=base_level, dt=dt, front_percentile=front_percentile,
-                         rear_percentile=rear_percentile, stop_ratio=stop_ratio, density=density,
-                         frames=tuple(frames), body_gap=check_body_gap(body_gap))
+        values["frames"] = tuple(int(k) for k in values["frames"])
+        values["body_gap"] = check_body_gap(values["body_gap"])
+        return values
+
+    def report(self):
+        r = self.results
+        text = (f"mu_global = {r['mu_global']:.6g} (H_cm = {r['H_cm']:.6g}, L_cm = {r['L_cm']:.6g})")
+        if r["mu_body"] is not None:
+            text += (f"\nmu_body = {r['mu_body']:.6g} ({r['body_count']} in the main body, "
+                     f"{r['runaway_count']} rolled away)")
+        return text
+
+    def plot(self, path, last_frame):
+        from postprocess.plots import deposit_map
+
+        deposit_map(last_frame, self.flow_axis, self.results["vertical_axis"], path)
 
     def _prepare(self):
-        self._rows = []       # per frame: time, front, rear, ek, ep
+        self._rows = []       # per frame: timestep, time, front, rear, ek, ep
         self._vertical = self.vertical_axis
         # particle snapshots of the two compared frames
         self._picked = {}
@@ -103,7 +122,7 @@ class Runout(Analysis):
         self._snapshot(frame, m, x, h)
         time = frame.time if frame.time is not None else frame.timestep * self.dt
         front, rear = np.percentile(x, [self.front_percentile, self.rear_percentile])
-        self._rows.append((time, float(front), float(rear), ek,
+        self._rows.append((frame.timestep, time, float(front), float(rear), ek,
                            float(np.sum(m * self.g * (h - self.base_level)))))
 
     def _conclude(self):
@@ -124,8 +143,8 @@ class Runout(Analysis):
                 f"use the {compared} present in both, matched by id"), stacklevel=2)
         (x0, h0), (x1, h1) = _centre(first, in_first), _centre(last, in_last)
         h_cm, l_cm = float(abs(h1 - h0)), float(abs(x1 - x0))
-        ep_initial = rows[0, 4]
-        ratio = rows[:, 3] / ep_initial if ep_initial > 0 else np.full(len(rows), np.nan)
+        ep_initial = rows[0, 5]
+        ratio = rows[:, 4] / ep_initial if ep_initial > 0 else np.full(len(rows), np.nan)
         peak = int(np.nanargmax(ratio)) if np.any(np.isfinite(ratio)) else 0
         stopped = np.nonzero(ratio[peak:] < self.stop_ratio)[0]
         final = rows[self.frames[1]]
@@ -136,12 +155,11 @@ class Runout(Analysis):
             "atoms_first": first["natoms"],
             "atoms_last": last["natoms"],
             "atoms_compared": compared,
-            "front": float(final[1]),
-            "deposit_length": float(final[1] - final[2]),
-            "stop_time": float(rows[peak + stopped[0], 0]) if stopped.size else None,
-            "time": rows[:, 0].tolist(),
-            "front_series": rows[:, 1].tolist(),
-            "ek_over_ep_initial": ratio.tolist(),
+            "front": float(final[2]),
+            "deposit_length": float(final[2] - final[3]),
+            "stop_time": float(rows[peak + stopped[0], 1]) if stopped.size else None,
+            "series": [{"timestep": int(row[0]), "time": float(row[1]), "front": float(row[2]),
+                        "ek_over_ep_initial": float(e)} for row, e in zip(rows, ratio)],
             "vertical_axis": self._vertical,
         }
         result.update(self._body_runout(first, last, in_first, in_last))

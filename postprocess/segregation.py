@@ -21,8 +21,9 @@ import math
 
 import numpy as np
 
-from postprocess.analysis import Analysis
-from postprocess.particles import frame_dimension
+from postprocess.analysis import Analysis, Param
+from postprocess.params import THRESHOLD, axis
+from postprocess.particles import frame_dimension, split_threshold
 
 
 def _disc_area_below(level, centre, r):
@@ -50,24 +51,44 @@ def gini_from_lorenz(depth_fraction, lorenz):
 
 
 class Segregation(Analysis):
-    """Lorenz curves and Gini coefficients of the small and large classes of a frame.
+    """Lorenz curves and Gini coefficients of the small and large classes of each frame.
 
-    Parameters: ``normal_axis`` (default y in 2-D dumps, z in 3-D),
-    ``layer`` (layer thickness; default d_s/4, d_s the mean small diameter),
-    ``threshold`` (radius splitting small from large; default: the midpoint
-    of the widest gap in the sorted radii).
+    Results: the last frame's scalars, ``depth_fraction``, ``lorenz_small``
+    and ``lorenz_large`` (its curves), ``threshold``, ``layer``,
+    ``normal_axis``, ``dimension``; ``series`` (per frame: timestep,
+    gini_small, gini_large).
     """
 
     name = "segregation"
+    summary = "Lorenz curves and Gini coefficients of the small and large beads (study 003)"
+    params = (
+        axis("normal_axis", None, "the slope normal (default y in 2-D dumps, z in 3-D)"),
+        Param("layer", None, "layer thickness (default d_s/4, d_s the mean small diameter)"),
+        THRESHOLD,
+    )
+    scalars = ("gini_small", "gini_large", "threshold", "layer")
+    series_columns = ("timestep", "gini_small", "gini_large")
+    csv_columns = ("depth_fraction", "lorenz_small", "lorenz_large")    # the last frame's curves
+    has_plot = True
 
-    def __init__(self, normal_axis=None, layer=None, threshold=None):
-        if normal_axis is not None and normal_axis not in ("x", "y", "z"):
-            raise ValueError(f"normal_axis must be one of x, y, z, got {normal_axis!r}")
-        if layer is not None and layer <= 0:
-            raise ValueError(f"layer must be > 0, got {layer}")
-        if threshold is not None and threshold <= 0:
-            raise ValueError(f"threshold must be > 0, got {threshold}")
-        super().__init__(normal_axis=normal_axis, layer=layer, threshold=threshold)
+    def _check(self, values):
+        for name in ("layer", "threshold"):
+            if values[name] is not None and values[name] <= 0:
+                raise ValueError(f"{name} must be > 0, got {values[name]}")
+        return values
+
+    def csv_rows(self):
+        r = self.results
+        return list(zip(r["depth_fraction"], r["lorenz_small"], r["lorenz_large"]))
+
+    def report(self):
+        r = self.results
+        return f"gini_small = {r['gini_small']:.6g}, gini_large = {r['gini_large']:.6g}"
+
+    def plot(self, path, last_frame):
+        from postprocess.plots import lorenz_curves
+
+        lorenz_curves(self.results, path)
 
     def _prepare(self):
         self._frames = []
@@ -75,20 +96,11 @@ class Segregation(Analysis):
     def _single_frame(self, frame):
         self._frames.append(self._one(frame))
 
-    @staticmethod
-    def split_threshold(radius):
-        r = np.unique(radius)
-        if r.size < 2:
-            raise ValueError("all particles have the same radius: no small and large classes")
-        gaps = np.diff(r)
-        k = int(np.argmax(gaps))
-        return float(0.5 * (r[k] + r[k + 1]))
-
     def _one(self, frame):
         dim = frame_dimension(frame)
         axis = self.normal_axis or ("y" if dim == 2 else "z")
         radius, height = frame["radius"], frame[axis]
-        threshold = self.threshold or self.split_threshold(radius)
+        threshold = self.threshold or split_threshold(radius)
         small = radius < threshold
         if not small.any() or small.all():
             raise ValueError(f"radius threshold {threshold:g} "

@@ -1,7 +1,7 @@
-"""Test helpers over postprocess.dump: frames as (timestep, columns) pairs."""
+"""Test helpers over postprocess.io.dump: frames as (timestep, columns) pairs."""
 
-from postprocess.dump import iter_frames
-from postprocess.dump import read_last as _read_last
+from postprocess.io.dump import iter_frames
+from postprocess.io.dump import read_last as _read_last
 
 
 def read_frames(path):

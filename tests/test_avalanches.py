@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from postprocess.avalanches import Avalanches, alpha_shape, repose_and_stability, surface_angle
-from postprocess.dump import Frame
+from postprocess.io.dump import Frame
 
 
 def drum_filling(angle_deg, drum_radius=0.2, r=0.004, seed=5):
@@ -62,7 +62,7 @@ def test_mobile_set_is_relative_to_the_rotating_drum():
     f = Frame(timestep=0, box=np.zeros((3, 2)),
               columns={"x": x, "y": y, "vx": vx, "vy": vy, "radius": r})
     res = Avalanches(omega=omega, drum_radius=0.2).run([f]).results
-    row = res.frames[0]
+    row = res.series[0]
     assert row["mobile"] == int(patch.sum()) > 0
     assert res.n_max == row["mobile"] and row["n_over_nmax"] == 1.0
     assert row["surface_angle"] == pytest.approx(25.0, abs=0.5)
@@ -94,6 +94,6 @@ def test_avalanches_cli(tmp_path):
     assert main(["avalanches", str(path), "--drum-radius", "0.2", "--json", str(out),
                  "--csv", str(tmp_path / "a.csv")]) == 0
     res = json.loads(out.read_text())
-    assert [f["mobile"] for f in res["frames"]][0] == 0
-    assert res["frames"][2]["n_over_nmax"] == 1.0
-    assert res["frames"][0]["surface_angle"] == pytest.approx(30.0, abs=0.5)
+    assert [f["mobile"] for f in res["series"]][0] == 0
+    assert res["series"][2]["n_over_nmax"] == 1.0
+    assert res["series"][0]["surface_angle"] == pytest.approx(30.0, abs=0.5)

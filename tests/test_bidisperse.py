@@ -6,7 +6,7 @@ import math
 import numpy as np
 import pytest
 
-from postprocess.dump import Trajectory, iter_frames, read_last
+from postprocess.io.dump import Trajectory, iter_frames, read_last
 from postprocess.runout import Runout
 from workflows.deck_runner import DeckError, run_deck
 

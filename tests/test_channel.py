@@ -2,8 +2,8 @@
 
 import pytest
 
-from postprocess.dump import iter_frames
-from postprocess.forcefile import read_force_file
+from postprocess.io.dump import iter_frames
+from postprocess.io.forcefile import read_force_file
 from workflows.deck_runner import DeckError, run_deck
 
 DECK = "decks/channel.in"

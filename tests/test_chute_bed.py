@@ -16,7 +16,7 @@ import math
 import numpy as np
 import pytest
 
-from postprocess.dump import iter_frames
+from postprocess.io.dump import iter_frames
 from workflows.deck_runner import run_deck
 
 G = 9.81

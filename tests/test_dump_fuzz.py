@@ -5,7 +5,7 @@ from pathlib import Path
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from postprocess.dump import DumpFormatError, iter_frames
+from postprocess.io.dump import DumpFormatError, iter_frames
 
 VALID = (
     "ITEM: TIMESTEP\n100\nITEM: NUMBER OF ATOMS\n3\nITEM: BOX BOUNDS pp pp ff\n"

@@ -1,4 +1,4 @@
-"""postprocess.dump against dumps with known contents, LAMMPS's own output and binary2txt."""
+"""postprocess.io.dump against dumps with known contents, LAMMPS's own output and binary2txt."""
 
 import gzip
 import subprocess
@@ -9,9 +9,9 @@ import numpy as np
 import pytest
 import zstandard
 
-import postprocess.dump as dump
-import postprocess.dump_text as dump_text
-from postprocess.dump import DumpFormatError, iter_frames, read_last
+import postprocess.io.dump as dump
+import postprocess.io.dump_text as dump_text
+from postprocess.io.dump import DumpFormatError, iter_frames, read_last
 
 ROOT = Path(__file__).resolve().parent.parent
 

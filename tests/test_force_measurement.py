@@ -6,7 +6,7 @@ import math
 import pytest
 
 from postprocess.cli import main as postprocess
-from postprocess.forcefile import read_force_file
+from postprocess.io.forcefile import read_force_file
 from workflows.deck_runner import run_deck
 
 DECK = "decks/validation/plate_heap.in"

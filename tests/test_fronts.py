@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from postprocess.dump import Frame
+from postprocess.io.dump import Frame
 from postprocess.fronts import Fronts, dominant_wavelength, front_line
 
 
@@ -68,7 +68,7 @@ def test_vorticity_of_solid_body_rotation_in_the_moving_frame():
 
 
 def test_fronts_refuse_bad_parameters():
-    with pytest.raises(ValueError, match="downstream must be -1 or 1, got 0"):
+    with pytest.raises(ValueError, match="downstream must be one of -1, 1, got 0"):
         Fronts(downstream=0)
     with pytest.raises(ValueError, match="two different axes"):
         Fronts(across_axis="x", along_axis="x")

@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from postprocess.dump import Frame
+from postprocess.io.dump import Frame
 from postprocess.packing import Packing, compactness, power_cells, cell_measure
 
 

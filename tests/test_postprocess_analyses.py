@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 from postprocess.analysis import NotComputedError
-from postprocess.dump import Frame
-from postprocess.forcefile import ForceTable
+from postprocess.io.dump import Frame
+from postprocess.io.forcefile import ForceTable
 from postprocess.impact import Impact, decompose
 from postprocess.runout import Runout
 from postprocess.segregation import Segregation
@@ -30,7 +30,7 @@ def test_mu_global_from_constructed_first_and_last_frames():
     assert res.H_cm == pytest.approx(1.5)
     assert res.mu_global == pytest.approx(0.375)
     assert res.vertical_axis == "y"
-    assert res.time == [0.0, 1.0]
+    assert [row["time"] for row in res.series] == [0.0, 1.0]
 
 
 def test_kinetic_energy_ratio_and_stop_time():
@@ -39,7 +39,7 @@ def test_kinetic_energy_ratio_and_stop_time():
         frames.append(frame(k, x=[0, 1], y=[1, 1], z=[0, 0], vx=[v, v], vy=[0, 0], mass=[1, 1]))
     res = Runout(g=1.0, stop_ratio=1e-4).run(frames).results
     # E_p,i = 2 * 1 * 1 * 1 = 2; E_k = v^2
-    assert res.ek_over_ep_initial == pytest.approx([0.0, 2.0, 0.5, 5e-9])
+    assert [row["ek_over_ep_initial"] for row in res.series] == pytest.approx([0.0, 2.0, 0.5, 5e-9])
     assert res.stop_time == 3.0
 
 

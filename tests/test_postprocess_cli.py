@@ -43,7 +43,7 @@ def test_runout_writes_json_csv_and_plot(runout_dump, tmp_path):
                  "--plot", str(tmp_path / "r.png")]) == 0
     res = json.loads(out.read_text())
     assert res["mu_global"] == pytest.approx(1 / 4)  # H_cm = 1, L_cm = 4
-    assert (tmp_path / "r.csv").read_text().startswith("time,front,ek_over_ep_initial")
+    assert (tmp_path / "r.csv").read_text().startswith("timestep,time,front,ek_over_ep_initial")
     assert (tmp_path / "r.png").read_bytes()[:4] == b"\x89PNG"
     assert not list(tmp_path.glob(".*.tmp"))
 
@@ -173,7 +173,7 @@ def test_packing_cli_refuses_a_word_for_compactness(tmp_path, capsys):
     path = tmp_path / "d.txt"
     path.write_text(dump_text([(0, [(1, 1, 0, 0, 0, 0, 0, 1)])]))
     assert main(["packing", str(path), "--basal-compactness", "dense", "--json", str(tmp_path / "o.json")]) == 2
-    assert "--basal-compactness must be a number or 'measured', got 'dense'" in capsys.readouterr().err
+    assert "argument --basal-compactness: must be a number or 'measured', got 'dense'" in capsys.readouterr().err
     assert not (tmp_path / "o.json").exists()
 
 

@@ -7,7 +7,7 @@ import pytest
 from pygrpy.grpy_tensors import muTT
 
 import rpy_lib
-from postprocess.dump import iter_frames
+from postprocess.io.dump import iter_frames
 from workflows.deck_runner import DeckError, run_deck
 
 DECK = "decks/validation/rp_pair.in"

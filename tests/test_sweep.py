@@ -127,22 +127,25 @@ def test_runs_read_the_decks_snapshot_taken_when_the_sweep_starts(tmp_path, monk
     assert (ROOT / DECK).read_text() in (out / "deck_snapshot" / DECK).read_text()
 
 
-def test_an_analysis_that_raises_is_a_failed_run_not_a_missing_one(tmp_path):
-    spec = write_spec(tmp_path, """
-[grid]
-e = [0.5]
-
-[[analyses]]
-name = "runout"
-params = { nonsense = 1 }
-keys = ["mu_global"]
-""")
+def test_a_failed_analysis_keeps_its_run_and_is_redone_without_the_deck(tmp_path):
+    """Two stages: run.json marks "ran", products.json "analysed"; a run folder is never deleted."""
+    bad = FOUR.replace('name = "result"\nkeys = ["e_measured"]',
+                       'name = "runout"\nfiles = ["result.json"]\nkeys = ["mu_global"]')
+    spec = write_spec(tmp_path, bad.replace("0.2, 0.4, 0.6, 0.8", "0.5"))
     out = tmp_path / "out"
     assert main([str(spec), "--out", str(out)]) == 1
     (row,) = index(out)
-    assert row["status"] == "failed"
-    failed = json.loads((out / "runs" / row["key"] / "failed.json").read_text())
-    assert failed["log_tail"].startswith("TypeError:") and "nonsense" in failed["log_tail"]
+    run = out / "runs" / row["key"]
+    failed = json.loads((run / "failed.json").read_text())
+    assert row["status"] == "failed" and failed["stage"] == "analyse"
+    assert failed["log_tail"].startswith("DumpFormatError: ") and "result.json" in failed["log_tail"]
+    assert (run / "run.json").exists() and (run / "result.json").exists()
+    write_spec(tmp_path, FOUR.replace("0.2, 0.4, 0.6, 0.8", "0.5"))    # the analysis fixed
+    assert main([str(spec), "--out", str(out)]) == 0
+    (row,) = index(out)
+    assert row["status"] == "ok" and float(row["e_measured"]) == pytest.approx(0.5, rel=0.01)
+    assert (run / "attempts.log").read_text().count(" start") == 1    # the deck ran once
+    assert not (run / "failed.json").exists()
 
 
 @pytest.mark.parametrize("body,message", [
@@ -151,6 +154,19 @@ keys = ["mu_global"]
     ("[grid\ne = [0.5]\n", "malformed TOML"),
     ("[grid]\ne = [0.5]\n[[points]]\ne = 0.3\n", "give exactly one of [grid] or [[points]]"),
     ("[grid]\ne = [0.5]\n[[analyses]]\nname = \"fourier\"\nkeys = [\"x\"]\n", "unknown analysis 'fourier'"),
+    ("repeat = 3\n[grid]\ne = [0.5]\n", "unknown key 'repeat' (allowed: analyses, deck, fixed, grid, "
+     "name, plots, points, preset, repeats, seed_variable)"),
+    ("[grid]\ne = [0.5]\n[[analyses]]\nname = \"runout\"\nkey = [\"mu_global\"]\n",
+     "analysis 'runout': unknown key 'key' (allowed: files, keys, name, params)"),
+    ("[grid]\ne = [0.5]\n[[analyses]]\nname = \"runout\"\nparams = { nonsense = 1 }\nkeys = [\"mu_global\"]\n",
+     "analysis 'runout': Runout: unknown parameter 'nonsense'; parameters are flow_axis, vertical_axis"),
+    ("[grid]\ne = [0.5]\n[[analyses]]\nname = \"runout\"\nparams = { g = -1 }\nkeys = [\"mu_global\"]\n",
+     "analysis 'runout': g, dt, stop_ratio and density must be > 0"),
+    ("[grid]\ne = [0.5]\n[[analyses]]\nname = \"runout\"\nkeys = [\"mu_glob\"]\n",
+     "analysis 'runout': 'mu_glob' is not one of its scalars (mu_global, H_cm, L_cm"),
+    ("[grid]\ne = [0.5]\n[[analyses]]\nname = \"impact\"\nkeys = [\"peak_normal\"]\n",
+     "analysis 'impact': Impact: parameter 'normal' is required"),
+    ("[grid]\ne = [0.5]\n[[plots]]\nx = \"e\"\n", "[[plots]] needs 'x' and 'y'"),
 ])
 def test_bad_spec_exits_2_before_any_run(tmp_path, capsys, body, message):
     out = tmp_path / "out"
@@ -211,5 +227,5 @@ def test_four_point_bidisperse_sweep_indexes_mu_and_gini(tmp_path):
 
 @pytest.mark.parametrize("spec", sorted((ROOT / "workflows" / "sweeps").glob("*.toml")))
 def test_shipped_specs_parse(spec):
-    from workflows.sweep import Spec
-    assert len(Spec(spec).points) > 0
+    from workflows.sweep import load_spec
+    assert len(load_spec(spec).points) > 0

@@ -28,10 +28,10 @@ from pathlib import Path
 
 import numpy as np
 
-from postprocess.dump import iter_frames, read_last
-from postprocess.forcefile import read_force_file
+from postprocess.io.dump import iter_frames, read_last
+from postprocess.io.forcefile import read_force_file
 from postprocess.impact import Impact
-from postprocess.output import write_json
+from postprocess.io.output import write_json
 from postprocess.plots import deposit_plan, force_time
 from postprocess.runout import Runout
 from workflows.deck_runner import DeckError, run_deck

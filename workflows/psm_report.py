@@ -22,8 +22,8 @@ from pathlib import Path
 
 import numpy as np
 
-from postprocess.dump import read_last
-from postprocess.forcefile import read_force_file
+from postprocess.io.dump import read_last
+from postprocess.io.forcefile import read_force_file
 from postprocess.impact import decompose
 
 BUILDINGS = ("left", "middle", "right")

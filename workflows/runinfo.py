@@ -11,12 +11,13 @@ listing.
 
 from __future__ import annotations
 
-import json
 import os
 import re
 import sys
 import time
 from pathlib import Path
+
+from postprocess.io.output import write_json
 
 # "Variable[  3]: name,   style = index,   def = value"
 _LINE = re.compile(r"^Variable\[\s*\d+\]:\s*(\S+?),\s*style\s*=\s*(\S+?),\s*def\s*=\s?(.*)$")
@@ -32,12 +33,6 @@ def parse_variables(text: str) -> dict[str, str]:
         if m and not _INTERNAL.match(m.group(1)):
             found[m.group(1)] = m.group(3).strip()
     return found
-
-
-def write_json_atomic(path: Path, data: dict) -> None:
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text(json.dumps(data, indent=2, sort_keys=True) + "\n")
-    os.replace(tmp, path)
 
 
 def main(argv: list[str]) -> int:
@@ -63,7 +58,7 @@ def main(argv: list[str]) -> int:
         "wall_s": wall,
         "finished": time.strftime("%Y-%m-%dT%H:%M:%S%z"),
     }
-    write_json_atomic(out / "run.json", record)
+    write_json(out / "run.json", record, sort_keys=True)
     listing.unlink()
     return 0
 

@@ -134,7 +134,7 @@ def rolling_onset(mu_roll: float, out: Path, nprocs: int = 1, iterations: int = 
 
 def heap_angles(out: Path, nprocs: int = 1) -> dict[str, float]:
     """Angle of repose [deg] of the poured heap with free and with retarded rotation."""
-    from postprocess.dump import read_last
+    from postprocess.io.dump import read_last
     from postprocess.repose import heap_angle
 
     angles = {}

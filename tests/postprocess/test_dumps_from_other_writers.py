@@ -15,7 +15,7 @@ import pytest
 import zstandard
 
 from postprocess.cli import main
-from postprocess.dump import DumpFormatError, Trajectory, iter_frames
+from postprocess.io.dump import DumpFormatError, Trajectory, iter_frames
 from workflows.deck_runner import run_deck
 
 
@@ -131,7 +131,7 @@ def test_runout_on_each_format_equals_the_text_result(pour, tmp_path, capsys, na
     reference, _ = runout_json([pour / "dump.txt"], tmp_path, capsys, "one.json")
     result, _ = runout_json([pour / name], tmp_path, capsys)
     assert result == reference
-    assert result["empty_frames"] == 1 and result["time"][0] == 250.0    # first frame with atoms
+    assert result["empty_frames"] == 1 and result["series"][0]["time"] == 250.0    # first frame with atoms
 
 
 # ---- case 4: changing atom sets ------------------------------------------------------
@@ -195,7 +195,7 @@ def test_liggghts_per_frame_files_run_through_runout(tmp_path, capsys):
         files.append(tmp_path / f"dump{step}.chute")
         files[-1].write_text(frame_text(step, rows, LIGGGHTS_COLUMNS))
     result, _ = runout_json(files, tmp_path, capsys)
-    assert result["time"] == [5000.0, 10000.0, 25000.0]
+    assert [row["time"] for row in result["series"]] == [5000.0, 10000.0, 25000.0]
     assert result["L_cm"] == pytest.approx(1.0) and result["H_cm"] == pytest.approx(0.1)
 
 

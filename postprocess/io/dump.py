@@ -31,11 +31,11 @@ from typing import Iterator
 
 import numpy as np
 
-from postprocess.dump_binary import _binary_frames
-from postprocess.dump_binary import first_timestep as _binary_first_timestep
-from postprocess.dump_frame import DumpFormatError, Frame
-from postprocess.dump_text import _text_frames
-from postprocess.dump_text import first_timestep as _text_first_timestep
+from postprocess.io.dump_binary import _binary_frames
+from postprocess.io.dump_binary import first_timestep as _binary_first_timestep
+from postprocess.io.dump_frame import DumpFormatError, Frame
+from postprocess.io.dump_text import _text_frames
+from postprocess.io.dump_text import first_timestep as _text_first_timestep
 
 __all__ = ["DumpFormatError", "Frame", "Trajectory", "first_timestep", "is_binary", "iter_frames",
            "read_last", "to_universe"]
@@ -64,14 +64,15 @@ def first_timestep(path: str | Path) -> int:
 class Trajectory:
     """The frames of one or more dumps, in time order.
 
-    ``paths`` holds the files in the order they are read (by the timestep of
-    their first frame); while iterating, ``current`` is the file the last
+    ``paths`` holds the files in the order they are read: by the timestep of
+    their first frame, or as given with ``sort=False`` (a sweep spec's list
+    of names; out-of-order frames are then an error, not reordered); while iterating, ``current`` is the file the last
     frame came from. Frames must come in increasing timestep: a repeated
     timestep, or files whose frames interleave in time, raise
     :class:`DumpFormatError` naming both files.
     """
 
-    def __init__(self, paths):
+    def __init__(self, paths, sort: bool = True):
         paths = [Path(p) for p in ([paths] if isinstance(paths, (str, Path)) else paths)]
         if not paths:
             raise DumpFormatError("no dump files given")
@@ -80,11 +81,13 @@ class Trajectory:
             if p.resolve() in seen:
                 raise DumpFormatError(f"{p}: given twice")
             seen.add(p.resolve())
-        starts = sorted(((first_timestep(p), k, p) for k, p in enumerate(paths)))
-        for (step_a, _, a), (step_b, _, b) in zip(starts, starts[1:]):
-            if step_a == step_b:
-                raise DumpFormatError(_order_message(a, step_a, b, step_b))
-        self.paths = [p for _, _, p in starts]
+        if sort:
+            starts = sorted(((first_timestep(p), k, p) for k, p in enumerate(paths)))
+            for (step_a, _, a), (step_b, _, b) in zip(starts, starts[1:]):
+                if step_a == step_b:
+                    raise DumpFormatError(_order_message(a, step_a, b, step_b))
+            paths = [p for _, _, p in starts]
+        self.paths = paths
         self.current: Path | None = None
 
     def __iter__(self) -> Iterator[Frame]:

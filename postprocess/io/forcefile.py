@@ -77,7 +77,7 @@ def force_table_from_dump(paths, columns: list[str]) -> ForceTable:
     TimeStep column for :class:`postprocess.impact.Impact` to scale). The
     table is named after the first file.
     """
-    from postprocess.dump import Trajectory
+    from postprocess.io.dump import Trajectory
 
     if len(columns) != 3:
         raise ForceFileError(f"--columns must name three per-atom force columns, got {len(columns)}")

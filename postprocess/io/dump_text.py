@@ -8,8 +8,8 @@ from typing import Iterator
 
 import numpy as np
 
-from postprocess._fastparse import ParseError, parse_into, parse_lines
-from postprocess.dump_frame import DumpFormatError, Frame, _columns_by_id
+from postprocess.io.fastparse import ParseError, parse_into, parse_lines
+from postprocess.io.dump_frame import DumpFormatError, Frame, _columns_by_id
 
 CHUNK = 1 << 22    # bytes read per refill
 

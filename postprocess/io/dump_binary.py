@@ -9,7 +9,7 @@ from typing import Iterator
 
 import numpy as np
 
-from postprocess.dump_frame import DumpFormatError, Frame, _columns_by_id
+from postprocess.io.dump_frame import DumpFormatError, Frame, _columns_by_id
 
 BOUNDARY_CODES = {0: "p", 1: "f", 2: "s", 3: "m"}
 MAGIC = b"DUMPCUSTOM"

@@ -1,4 +1,9 @@
-"""Write results so that a failure never leaves a half-written file."""
+"""The project's one way to write a file: under a temporary name, then renamed.
+
+A failure (bad input, a full disk, a killed process) never leaves a
+half-written file under the final name. Used by the CLI's outputs, the
+decks' run records (workflows/runinfo.py) and the sweeps' products and index.
+"""
 
 from __future__ import annotations
 
@@ -28,8 +33,9 @@ def write_atomic(path: str | Path, data: bytes) -> None:
     os.replace(tmp, path)
 
 
-def write_json(path, results: dict) -> None:
-    write_atomic(path, (json.dumps(_clean(results), indent=2) + "\n").encode())
+def write_json(path, results: dict, sort_keys: bool = False) -> None:
+    """JSON with inf and NaN written as null (JSON has neither)."""
+    write_atomic(path, (json.dumps(_clean(results), indent=2, sort_keys=sort_keys) + "\n").encode())
 
 
 def write_csv(path, header: list[str], rows) -> None:

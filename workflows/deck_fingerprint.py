@@ -1,0 +1,85 @@
+"""Fingerprints of every scene deck's outputs at the tiny preset, for refactors that must not move physics.
+
+    python -m workflows.deck_fingerprint OUT.json [--work DIR]
+    python -m workflows.deck_fingerprint --compare BEFORE.json AFTER.json
+
+Each deck runs serially at ``preset tiny`` with fixed variables; every output
+file except the run records (``log.lammps``, ``run.json``: wall times,
+revisions) and images is hashed (SHA-256). Two fingerprints are equal when a
+change leaves force files, dumps and result.json bit for bit the same.
+"""
+
+from __future__ import annotations
+
+import argparse
+import hashlib
+import json
+import sys
+import tempfile
+from pathlib import Path
+
+from postprocess.io.output import write_json
+from workflows.deck_runner import run_deck
+
+# (name, deck, variables): each scene deck and validation deck at tiny
+DECKS = [
+    ("chute", "decks/chute.in", {"t_flow": 0.3}),
+    ("chute_dam", "decks/chute.in", {"dam": 1, "t_flow": 0.3}),
+    ("channel", "decks/channel.in", {"angle": 50, "cs": "cs4"}),
+    ("psm", "decks/psm.in", {"t_flow": 0.3}),
+    ("bidisperse", "decks/bidisperse.in", {"ratio": 3, "vs": 0.6}),
+    ("collision", "decks/validation/collision.in", {"e": 0.7}),
+    ("heap", "decks/validation/heap.in", {}),
+    ("hooke_history", "decks/validation/hooke_history.in", {}),
+    ("incline", "decks/validation/incline.in", {"theta": 30.0}),
+    ("plate_heap", "decks/validation/plate_heap.in", {}),
+    ("rp_pair", "decks/validation/rp_pair.in", {}),
+]
+SKIPPED = {"log.lammps", "run.json"}
+
+
+def fingerprint(work: Path) -> dict:
+    prints = {}
+    for name, deck, variables in DECKS:
+        out = work / name
+        run_deck(deck, out, variables)
+        prints[name] = {str(p.relative_to(out)): hashlib.sha256(p.read_bytes()).hexdigest()
+                        for p in sorted(out.rglob("*"))
+                        if p.is_file() and p.name not in SKIPPED and p.suffix not in (".jpg", ".png")}
+        print(f"{name}: {len(prints[name])} files", flush=True)
+    return prints
+
+
+def compare(before: dict, after: dict) -> list[str]:
+    """Lines naming each deck output that differs, appeared or vanished."""
+    lines = []
+    for deck in sorted(set(before) | set(after)):
+        a, b = before.get(deck, {}), after.get(deck, {})
+        for name in sorted(set(a) | set(b)):
+            if a.get(name) != b.get(name):
+                state = "missing after" if name not in b else "new" if name not in a else "differs"
+                lines.append(f"{deck}/{name}: {state}")
+    return lines
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("output", nargs="?", type=Path)
+    parser.add_argument("--work", type=Path)
+    parser.add_argument("--compare", nargs=2, type=Path, metavar=("BEFORE", "AFTER"))
+    args = parser.parse_args(argv)
+    if args.compare:
+        before, after = (json.loads(p.read_text()) for p in args.compare)
+        lines = compare(before, after)
+        print("\n".join(lines) if lines else f"identical: {sum(len(v) for v in before.values())} files "
+                                              f"of {len(before)} decks")
+        return 1 if lines else 0
+    if args.output is None:
+        parser.error("give OUT.json or --compare BEFORE AFTER")
+    with tempfile.TemporaryDirectory() as tmp:
+        write_json(args.output, fingerprint(args.work or Path(tmp)))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
