@@ -8,7 +8,7 @@ PURELIB := $(shell $(PYTHON) -c 'import sysconfig; print(sysconfig.get_paths()["
 LMPINC  := $(PURELIB)/lammps/include/lammps
 VERSION := $(shell sed -n 's/^version = "\(.*\)"/\1/p' ../pyproject.toml)
 CXXFLAGS := -std=c++17 -O2 -fPIC -DLAMMPS_SMALLBIG -Wall -Wextra -Wno-unused-parameter \
-            -I$(LMPINC) -I$(VENV)/include -I$(BUILD)
+            -Icommon -I$(LMPINC) -I$(VENV)/include -I$(BUILD)
 
 PLUGINS := $(BUILD)/rotationretardplugin.so $(BUILD)/rotnepragerplugin.so $(BUILD)/waltonbraunplugin.so
 
@@ -21,17 +21,21 @@ $(BUILD)/lammps_version.h: $(PURELIB)/lammps/liblammps.so
 	  test -n "$$v" || { echo "cannot read the LAMMPS version from $(VENV)/bin/lmp -h" >&2; exit 1; }; \
 	  printf '#define LAMMPS_VERSION "%s"\n#define GRANULAR_AVALANCHES_VERSION "v%s"\n' "$$v" "$(VERSION)" > $@.tmp && mv $@.tmp $@
 
-ROTATION_RETARD_SRC := rotation_retard/fix_rotation_retard.cpp rotation_retard/rotation_retard_plugin.cpp
-$(BUILD)/rotationretardplugin.so: $(ROTATION_RETARD_SRC) rotation_retard/*.h plugin_api.h $(BUILD)/lammps_version.h
+COMMON_SRC := common/fix_peratom_store.cpp
+COMMON_H   := $(wildcard common/*.h)
+
+ROTATION_RETARD_SRC := rotation_retard/fix_rotation_retard.cpp rotation_retard/fix_rotation_retard_sums.cpp \
+                       rotation_retard/rotation_retard_plugin.cpp $(COMMON_SRC)
+$(BUILD)/rotationretardplugin.so: $(ROTATION_RETARD_SRC) rotation_retard/*.h $(COMMON_H) $(BUILD)/lammps_version.h
 	$(CXX) $(CXXFLAGS) -shared -o $@.tmp $(ROTATION_RETARD_SRC) && mv $@.tmp $@
 
-ROTNE_PRAGER_SRC := rotne_prager/fix_rotne_prager.cpp rotne_prager/rotne_prager_plugin.cpp
-$(BUILD)/rotnepragerplugin.so: $(ROTNE_PRAGER_SRC) rotne_prager/*.h plugin_api.h $(BUILD)/lammps_version.h
+ROTNE_PRAGER_SRC := rotne_prager/fix_rotne_prager.cpp rotne_prager/rotne_prager_plugin.cpp $(COMMON_SRC)
+$(BUILD)/rotnepragerplugin.so: $(ROTNE_PRAGER_SRC) rotne_prager/*.h $(COMMON_H) $(BUILD)/lammps_version.h
 	$(CXX) $(CXXFLAGS) -O3 -march=native -fno-math-errno -fopenmp-simd -shared -o $@.tmp $(ROTNE_PRAGER_SRC) && mv $@.tmp $@
 
 WALTON_BRAUN_SRC := walton_braun/pair_gran_walton_braun.cpp walton_braun/fix_wall_walton_braun.cpp \
-                    walton_braun/fix_peratom_store.cpp walton_braun/walton_braun_plugin.cpp
-$(BUILD)/waltonbraunplugin.so: $(WALTON_BRAUN_SRC) walton_braun/*.h plugin_api.h $(BUILD)/lammps_version.h
+                    walton_braun/walton_braun_plugin.cpp $(COMMON_SRC)
+$(BUILD)/waltonbraunplugin.so: $(WALTON_BRAUN_SRC) walton_braun/*.h $(COMMON_H) $(BUILD)/lammps_version.h
 	$(CXX) $(CXXFLAGS) -O3 -shared -o $@.tmp $(WALTON_BRAUN_SRC) && mv $@.tmp $@
 
 # The RPY kernels as a plain shared library, for tests against pygrpy (ctypes).
@@ -41,15 +45,22 @@ $(BUILD)/librpykernel.so: rotne_prager/rpy_capi.cpp rotne_prager/*.h
 
 all: $(BUILD)/librpykernel.so
 
-# Stand-alone test of the retarding law (no LAMMPS).
-$(BUILD)/test_retard_law: rotation_retard/test_retard_law.cpp rotation_retard/retard_law.h
+# Native tests of the kernels (no LAMMPS), on common/native_test.h; run by
+# tests/plugins/test_native_kernels.py.
+NATIVE_TESTS := $(BUILD)/test_retard_law $(BUILD)/test_walton_braun_law $(BUILD)/test_rpy_blocks
+$(BUILD)/test_retard_law: rotation_retard/test_retard_law.cpp rotation_retard/retard_law.h common/native_test.h
+$(BUILD)/test_walton_braun_law: walton_braun/test_walton_braun_law.cpp walton_braun/walton_braun_law.h $(COMMON_H)
+$(BUILD)/test_rpy_blocks: rotne_prager/test_rpy_blocks.cpp rotne_prager/rpy_blocks.h common/native_test.h
+$(NATIVE_TESTS):
 	@mkdir -p $(BUILD)
-	g++ -std=c++17 -O2 -Wall -Wextra -o $@ $<
+	g++ -std=c++17 -O2 -Wall -Wextra -Icommon -o $@ $<
 
-unit: $(BUILD)/test_retard_law
-	$(BUILD)/test_retard_law
+native-tests: $(NATIVE_TESTS)
+
+unit: $(NATIVE_TESTS)
+	@for t in $(NATIVE_TESTS); do echo "== $$t"; $$t || exit 1; done
 
 clean:
 	rm -rf $(BUILD)
 
-.PHONY: all unit clean
+.PHONY: all unit native-tests clean

@@ -213,6 +213,8 @@ BAD = [
     ("mu 1 wall sticky", "Fix rotne/prager: wall must be none or noslip, got 'sticky'"),
     ("mu 1 wall noslip", "Fix rotne/prager: wall noslip is missing Z0"),
     ("mu 1 wall noslip low", "Fix rotne/prager: wall noslip Z0 expects a number, got 'low'"),
+    ('mu 1 wall noslip ""', "Fix rotne/prager: wall noslip Z0 expects a number, got ''"),
+    ("mu 1e999", "Fix rotne/prager: mu expects a number, got '1e999'"),
     ("mu 1 dtcheck yes 0.5", "Fix rotne/prager: dtcheck yes needs the contact stiffness: add kn K, or use dtcheck no"),
     ("mu 1 dtcheck maybe", "Fix rotne/prager: dtcheck must be no or yes FACTOR, got 'maybe'"),
     ("mu 1 kn -5 dtcheck no", "Fix rotne/prager: kn must be > 0, got -5"),

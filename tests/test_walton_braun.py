@@ -74,6 +74,8 @@ def test_restart_keeps_the_contact_history(tmp_path):
 @pytest.mark.parametrize("variables,message", [
     ({"kL": 0}, "pair_style gran/walton-braun: k_L must be > 0, got 0"),
     ({"kL": -5}, "pair_style gran/walton-braun: k_L must be > 0, got -5"),
+    ({"kL": "soft"}, "pair_style gran/walton-braun: k_L expects a number, got 'soft'"),
+    ({"contacts": 2.5}, "pair_style gran/walton-braun: contacts expects an integer, got '2.5'"),
     ({"e": 0}, "pair_style gran/walton-braun: e must be in (0, 1], got 0"),
     ({"e": 1.5}, "pair_style gran/walton-braun: e must be in (0, 1], got 1.5"),
     ({"mu": -0.1}, "pair_style gran/walton-braun: mu must be >= 0, got -0.1"),

@@ -2,12 +2,14 @@
  * It gathers each particle's contacts (pair neighbours in overlap plus the
  * contacts reported by the named wall/gran fixes), chooses the ball-ball or
  * ball-wall parameter set, and applies the law to omega at end of step.
+ * fix_rotation_retard.cpp parses and applies the law; the contact sums and
+ * their communication are in fix_rotation_retard_sums.cpp.
  * See doc/fix_rotation_retard.rst. */
 
 #ifndef GRANULAR_AVALANCHES_FIX_ROTATION_RETARD_H
 #define GRANULAR_AVALANCHES_FIX_ROTATION_RETARD_H
 
-#include "fix.h"
+#include "fix_peratom_store.h"
 #include "retard_law.h"
 
 #include <string>
@@ -15,7 +17,9 @@
 
 namespace LAMMPS_NS {
 
-class FixRotationRetard : public Fix {
+// The per-atom store's columns are the fix's output array; only STATE
+// (sliding 0 / rolling 1) persists through restarts.
+class FixRotationRetard : public FixPerAtomStore {
  public:
   FixRotationRetard(class LAMMPS *, int, char **);
   ~FixRotationRetard() override;
@@ -26,16 +30,6 @@ class FixRotationRetard : public Fix {
   void end_of_step() override;
   double compute_vector(int) override;
   void reset_dt() override;
-
-  void grow_arrays(int) override;
-  void copy_arrays(int, int, int) override;
-  void set_arrays(int) override;
-  int pack_exchange(int, double *) override;
-  int unpack_exchange(int, double *) override;
-  int pack_restart(int, double *) override;
-  void unpack_restart(int, int) override;
-  int size_restart(int) override;
-  int maxsize_restart() override;
 
   int pack_forward_comm(int, int *, double *, int, int *) override;
   void unpack_forward_comm(int, int, double *) override;
@@ -55,7 +49,6 @@ class FixRotationRetard : public Fix {
   std::vector<Fix *> walls;
   class NeighList *list;
 
-  double **peratom;    // NCOLS columns; STATE is the persistent part
   // per-atom sums over contacts [COUNT, VREL, VSHEAR], owned + ghost (reverse comm)
   enum { COUNT, VREL, VSHEAR, NSUMS };
   int nmax_sums;
@@ -68,7 +61,6 @@ class FixRotationRetard : public Fix {
   double global_vector[3];
 
   void parse_set(const char *name, int &iarg, int narg, char **arg, RetardLaw::Params &p);
-  double parse_value(const char *set, const char *key, const char *text, bool allow_negative);
   void start_sums_with_walls();
   void accumulate_pair_contacts();
   void build_tables();

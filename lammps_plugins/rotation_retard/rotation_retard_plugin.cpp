@@ -1,6 +1,6 @@
 /* Registers fix rotation/retard with the LAMMPS plugin loader. */
 
-#include "../plugin_api.h"
+#include "plugin_api.h"
 #include "fix_rotation_retard.h"
 #include "lammps_version.h"
 

@@ -1,26 +1,14 @@
-// Stand-alone checks of retard_law.h against closed-form values.
-// Exit status is the number of failed checks; tests/test_retard_law.py runs it.
+// Stand-alone checks of retard_law.h against closed-form values (study 001,
+// eqs. 2-3, Tables 1-2), on the native-test harness (common/native_test.h).
 
+#include "native_test.h"
 #include "retard_law.h"
 
 #include <cmath>
-#include <cstdio>
 
 using namespace RetardLaw;
-
-static int failures = 0;
-
-static void check(bool ok, const char *what)
-{
-  if (!ok) {
-    std::printf("FAIL %s\n", what);
-    failures++;
-  } else {
-    std::printf("ok   %s\n", what);
-  }
-}
-
-static bool close(double a, double b, double rtol) { return std::fabs(a - b) <= rtol * std::fabs(b); }
+using NativeTest::check;
+using NativeTest::close;
 
 int main()
 {
@@ -94,6 +82,5 @@ int main()
   t.vstart = 3.0;
   check(StepTable(t, 1e-5, 8).uses_relative_speed(), "vstart = 3 needs v_rel");
 
-  std::printf("%d failed\n", failures);
-  return failures;
+  return NativeTest::finish();
 }

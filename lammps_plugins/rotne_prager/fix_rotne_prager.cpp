@@ -2,9 +2,6 @@
 
 #include "fix_rotne_prager.h"
 
-#include "rpy_kernel.h"
-#include "rpy_tree.h"
-
 #include "atom.h"
 #include "comm.h"
 #include "domain.h"
@@ -12,23 +9,33 @@
 #include "memory.h"
 #include "update.h"
 
+#include "plugin_args.h"
+
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstdlib>
 #include <cstring>
 #include <numeric>
+#include <string>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
 
 namespace {
 constexpr int PACKED = 8;    // tag, x, y, z, radius, fx, fy, fz
+const std::string STYLE = "Fix rotne/prager";
+
+StoreLayout hydro_layout()
+{
+  StoreLayout layout;
+  layout.width = 3;
+  layout.expose = true;
+  return layout;
 }
+}    // namespace
 
 FixRotnePrager::FixRotnePrager(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), mu(0.0), kn(0.0), have_kn(false), wall(false), wall_z(0.0),
-    method(DIRECT), theta(0.0), cutoff(0.0), dtcheck(true), dtfactor(0.5), hydro(nullptr),
+    FixPerAtomStore(lmp, narg, arg, hydro_layout()), mu(0.0), kn(0.0), have_kn(false), wall(false),
+    wall_z(0.0), method(RPY::DIRECT), theta(0.0), cutoff(0.0), dtcheck(true), dtfactor(0.5),
     vector_out{0, 0, 0, 0, 0}, eval_ms(0.0)
 {
   if (!atom->radius_flag)
@@ -41,12 +48,12 @@ FixRotnePrager::FixRotnePrager(LAMMPS *lmp, int narg, char **arg) :
     const char *value = iarg + 1 < narg ? arg[iarg + 1] : nullptr;
     if (strcmp(key, "mu") == 0) {
       if (!value) error->all(FLERR, "Fix rotne/prager: mu is missing its value");
-      mu = parse_positive("mu", value);
+      mu = PluginArgs::positive(error, STYLE + ": mu", value);
       have_mu = true;
       iarg += 2;
     } else if (strcmp(key, "kn") == 0) {
       if (!value) error->all(FLERR, "Fix rotne/prager: kn is missing its value");
-      kn = parse_positive("kn", value);
+      kn = PluginArgs::positive(error, STYLE + ": kn", value);
       have_kn = true;
       iarg += 2;
     } else if (strcmp(key, "wall") == 0) {
@@ -56,10 +63,7 @@ FixRotnePrager::FixRotnePrager(LAMMPS *lmp, int narg, char **arg) :
         iarg += 2;
       } else if (strcmp(value, "noslip") == 0) {
         if (iarg + 2 >= narg) error->all(FLERR, "Fix rotne/prager: wall noslip is missing Z0");
-        char *end = nullptr;
-        wall_z = strtod(arg[iarg + 2], &end);
-        if (*end != '\0' || !std::isfinite(wall_z))
-          error->all(FLERR, "Fix rotne/prager: wall noslip Z0 expects a number, got '{}'", arg[iarg + 2]);
+        wall_z = PluginArgs::number(error, STYLE + ": wall noslip Z0", arg[iarg + 2]);
         wall = true;
         iarg += 3;
       } else {
@@ -68,19 +72,20 @@ FixRotnePrager::FixRotnePrager(LAMMPS *lmp, int narg, char **arg) :
     } else if (strcmp(key, "method") == 0) {
       if (!value) error->all(FLERR, "Fix rotne/prager: method needs direct, tree THETA or cutoff RC");
       if (strcmp(value, "direct") == 0) {
-        method = DIRECT;
+        method = RPY::DIRECT;
         iarg += 2;
       } else if (strcmp(value, "tree") == 0 || strcmp(value, "cutoff") == 0) {
         const bool tree = strcmp(value, "tree") == 0;
         if (iarg + 2 >= narg)
           error->all(FLERR, "Fix rotne/prager: method {} is missing its {}", value, tree ? "THETA" : "RC");
-        const double v = parse_positive(tree ? "tree THETA" : "cutoff RC", arg[iarg + 2]);
+        const double v = PluginArgs::positive(error, STYLE + (tree ? ": tree THETA" : ": cutoff RC"),
+                                              arg[iarg + 2]);
         if (tree) {
           if (v > 1.0) error->all(FLERR, "Fix rotne/prager: tree THETA must be in (0, 1], got {}", arg[iarg + 2]);
-          method = TREE;
+          method = RPY::TREE;
           theta = v;
         } else {
-          method = CUTOFF;
+          method = RPY::CUTOFF;
           cutoff = v;
         }
         iarg += 3;
@@ -95,7 +100,7 @@ FixRotnePrager::FixRotnePrager(LAMMPS *lmp, int narg, char **arg) :
       } else if (strcmp(value, "yes") == 0) {
         if (iarg + 2 >= narg) error->all(FLERR, "Fix rotne/prager: dtcheck yes is missing FACTOR");
         dtcheck = true;
-        dtfactor = parse_positive("dtcheck FACTOR", arg[iarg + 2]);
+        dtfactor = PluginArgs::positive(error, STYLE + ": dtcheck FACTOR", arg[iarg + 2]);
         iarg += 3;
       } else {
         error->all(FLERR, "Fix rotne/prager: dtcheck must be no or yes FACTOR, got '{}'", value);
@@ -105,10 +110,10 @@ FixRotnePrager::FixRotnePrager(LAMMPS *lmp, int narg, char **arg) :
     }
   }
   if (!have_mu) error->all(FLERR, "Fix rotne/prager: missing required keyword mu (fluid viscosity)");
-  if (method == CUTOFF && !wall)
+  if (method == RPY::CUTOFF && !wall)
     error->all(FLERR, "Fix rotne/prager: method cutoff needs wall noslip: in free space the RPY sum "
                "decays too slowly to truncate");
-  if (method == TREE && wall)
+  if (method == RPY::TREE && wall)
     error->all(FLERR, "Fix rotne/prager: method tree is for free space; use cutoff RC with wall noslip");
   if (dtcheck && !have_kn)
     error->all(FLERR, "Fix rotne/prager: dtcheck yes needs the contact stiffness: add kn K, or use dtcheck no");
@@ -118,31 +123,10 @@ FixRotnePrager::FixRotnePrager(LAMMPS *lmp, int narg, char **arg) :
   size_vector = 5;
   global_freq = 1;
   extvector = 0;
-  peratom_flag = 1;
-  size_peratom_cols = 3;
-  peratom_freq = 1;
-
-  FixRotnePrager::grow_arrays(atom->nmax);
-  atom->add_callback(Atom::GROW);
-  for (int i = 0; i < atom->nlocal; i++) hydro[i][0] = hydro[i][1] = hydro[i][2] = 0.0;
+  allocate();
 }
 
-FixRotnePrager::~FixRotnePrager()
-{
-  atom->delete_callback(id, Atom::GROW);
-  memory->destroy(hydro);
-}
-
-double FixRotnePrager::parse_positive(const char *key, const char *text)
-{
-  char *end = nullptr;
-  errno = 0;
-  const double value = strtod(text, &end);
-  if (end == text || *end != '\0' || errno == ERANGE || !std::isfinite(value))
-    error->all(FLERR, "Fix rotne/prager: {} expects a number, got '{}'", key, text);
-  if (value <= 0.0) error->all(FLERR, "Fix rotne/prager: {} must be > 0, got {}", key, text);
-  return value;
-}
+FixRotnePrager::~FixRotnePrager() = default;
 
 int FixRotnePrager::setmask()
 {
@@ -261,7 +245,6 @@ void FixRotnePrager::evaluate()
   sys.mu = mu;
   sys.wall = wall;
   sys.wall_z = wall_z;
-  sys.cutoff = method == CUTOFF ? cutoff : 0.0;
 
   // my atoms occupy one contiguous run of the gather; compute their rows
   int me;
@@ -270,10 +253,7 @@ void FixRotnePrager::evaluate()
   gv.assign(3 * static_cast<size_t>(nmine), 0.0);
   std::vector<int> rows(nmine);
   for (int k = 0; k < nmine; k++) rows[k] = row_of_rank[first_packed + k];
-  if (method == TREE) {
-    const RPY::Tree tree(sys, theta);
-    tree.product_list(rows.data(), nmine, gv.data());
-  } else if (method == DIRECT && !wall) {
+  if (method == RPY::DIRECT && !wall) {
     // free space: M_ij = M_ji, so the ranks share the pairs and sum the rows
     std::vector<double> part(3 * static_cast<size_t>(total), 0.0), all(3 * static_cast<size_t>(total));
     RPY::product_symmetric(sys, me, nprocs, part.data());
@@ -281,7 +261,7 @@ void FixRotnePrager::evaluate()
     for (int k = 0; k < nmine; k++)
       for (int d = 0; d < 3; d++) gv[3 * k + d] = all[3 * rows[k] + d];
   } else {
-    RPY::product_list(sys, rows.data(), nmine, gv.data());
+    RPY::product(sys, method, method == RPY::TREE ? theta : cutoff, rows.data(), nmine, gv.data());
   }
 
   // move and report
@@ -298,7 +278,7 @@ void FixRotnePrager::evaluate()
       double vd = gv[3 * k + d];
       if (two_d && d == 2) vd = 0.0;
       v[i][d] = vd;
-      hydro[i][d] = (two_d && d == 2) ? 0.0 : vd - vself[d];
+      store[i][d] = (two_d && d == 2) ? 0.0 : vd - vself[d];
       x[i][d] += dt * vd;
       vsum[d] += vd;
     }
@@ -321,32 +301,9 @@ double FixRotnePrager::compute_vector(int n)
   return vector_out[n];
 }
 
-void FixRotnePrager::grow_arrays(int nmax)
-{
-  memory->grow(hydro, nmax, 3, "rotne/prager:hydro");
-  array_atom = hydro;
-}
-
-void FixRotnePrager::copy_arrays(int i, int j, int)
-{
-  for (int d = 0; d < 3; d++) hydro[j][d] = hydro[i][d];
-}
-
-int FixRotnePrager::pack_exchange(int i, double *buf)
-{
-  for (int d = 0; d < 3; d++) buf[d] = hydro[i][d];
-  return 3;
-}
-
-int FixRotnePrager::unpack_exchange(int nlocal, double *buf)
-{
-  for (int d = 0; d < 3; d++) hydro[nlocal][d] = buf[d];
-  return 3;
-}
-
 double FixRotnePrager::memory_usage()
 {
-  return 3.0 * atom->nmax * sizeof(double) +
+  return FixPerAtomStore::memory_usage() +
       sizeof(double) * (gx.capacity() + ga.capacity() + gf.capacity() + gv.capacity() +
                         recvbuf.capacity() + sendbuf.capacity());
 }

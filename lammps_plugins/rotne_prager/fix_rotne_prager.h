@@ -7,13 +7,16 @@
 #ifndef GRANULAR_AVALANCHES_FIX_ROTNE_PRAGER_H
 #define GRANULAR_AVALANCHES_FIX_ROTNE_PRAGER_H
 
-#include "fix.h"
+#include "fix_peratom_store.h"
+#include "rpy_method.h"
 
 #include <vector>
 
 namespace LAMMPS_NS {
 
-class FixRotnePrager : public Fix {
+// The per-atom store (3 columns, the fix's output array, not in restarts)
+// holds each atom's hydrodynamic velocity, v minus its self term.
+class FixRotnePrager : public FixPerAtomStore {
  public:
   FixRotnePrager(class LAMMPS *, int, char **);
   ~FixRotnePrager() override;
@@ -22,25 +25,18 @@ class FixRotnePrager : public Fix {
   void initial_integrate(int) override;
   double compute_vector(int) override;
 
-  void grow_arrays(int) override;
-  void copy_arrays(int, int, int) override;
-  int pack_exchange(int, double *) override;
-  int unpack_exchange(int, double *) override;
   double memory_usage() override;
-
-  enum Method { DIRECT, TREE, CUTOFF };
 
  private:
   double mu, kn;
   bool have_kn;
   bool wall;
   double wall_z;
-  Method method;
+  RPY::Method method;
   double theta, cutoff;
   bool dtcheck;
   double dtfactor;
 
-  double **hydro;    // per-atom: hydrodynamic part of v (v minus the self term)
   double vector_out[5];
   double eval_ms;
 
@@ -49,7 +45,6 @@ class FixRotnePrager : public Fix {
   std::vector<int> counts, displs;
   std::vector<double> sendbuf, recvbuf;
 
-  double parse_positive(const char *key, const char *text);
   void check_atoms();
   void evaluate();
 };

@@ -1,6 +1,6 @@
 /* Registers fix rotne/prager with the LAMMPS plugin loader. */
 
-#include "../plugin_api.h"
+#include "plugin_api.h"
 #include "fix_rotne_prager.h"
 #include "lammps_version.h"
 

@@ -1,8 +1,10 @@
 // C entry points to the RPY kernels for tests and benchmarks (ctypes), so
 // the exact products the fix uses can be compared with pygrpy and numpy.
 
-#include "rpy_kernel.h"
-#include "rpy_tree.h"
+#include "rpy_method.h"
+
+#include <numeric>
+#include <vector>
 
 namespace {
 RPY::System make_system(int n, const double *x, const double *a, const double *f, double mu,
@@ -22,22 +24,21 @@ RPY::System make_system(int n, const double *x, const double *a, const double *f
 
 extern "C" {
 
-// v = M f for all n particles. method: 0 direct by rows, 1 tree (theta), 2 cutoff (rc,
-// wall only), 3 direct using the symmetry of M (free space).
+// v = M f for all n particles. method: RPY::Method (0 direct, 1 tree with theta,
+// 2 cutoff with rc, wall only), or 3: direct using the symmetry of M (free space),
+// the path serial and MPI runs of the fix take in free space.
 void rpy_product(int n, const double *x, const double *a, const double *f, double mu, int wall,
                  double wall_z, int method, double parameter, double *v)
 {
-  RPY::System s = make_system(n, x, a, f, mu, wall, wall_z);
-  s.cutoff = method == 2 ? parameter : 0.0;
-  if (method == 1) {
-    RPY::Tree tree(s, parameter);
-    tree.product_rows(0, n, v);
-  } else if (method == 3) {    // the symmetric direct path of serial and MPI runs
+  const RPY::System s = make_system(n, x, a, f, mu, wall, wall_z);
+  if (method == 3) {
     for (int k = 0; k < 3 * n; k++) v[k] = 0.0;
     RPY::product_symmetric(s, 0, 1, v);
-  } else {
-    RPY::product_rows(s, 0, n, v);
+    return;
   }
+  std::vector<int> rows(n);
+  std::iota(rows.begin(), rows.end(), 0);
+  RPY::product(s, static_cast<RPY::Method>(method), parameter, rows.data(), n, v);
 }
 
 // the 3x3 block M_ij (i == j: self block), row-major into out[9]

@@ -14,7 +14,7 @@
 #ifndef GRANULAR_AVALANCHES_RPY_TREE_H
 #define GRANULAR_AVALANCHES_RPY_TREE_H
 
-#include "rpy_kernel.h"
+#include "rpy_products.h"
 
 #include <algorithm>
 #include <cmath>
@@ -98,13 +98,6 @@ class Tree {
       v[3 * k + 1] = vi[1];
       v[3 * k + 2] = vi[2];
     }
-  }
-
-  void product_rows(int first, int last, double *v) const
-  {
-    std::vector<int> rows(last - first);
-    for (int i = first; i < last; i++) rows[i - first] = i;
-    product_list(rows.data(), last - first, v);
   }
 
  private:

@@ -5,8 +5,12 @@
 #include "update.h"
 #include "utils.h"
 
+#include "contact_kinematics.h"
+#include "walton_braun_args.h"
+
 #include <cmath>
 #include <cstring>
+#include <string>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -20,47 +24,48 @@ int FixWallWaltonBraun::count_planes(int narg, char **arg)
   return n > 0 ? n : 1;    // width must be >= 1; a missing plane is reported below
 }
 
-FixWallWaltonBraun::FixWallWaltonBraun(LAMMPS *lmp, int narg, char **arg) :
-    FixPerAtomStore(lmp, narg, arg, RECORD * count_planes(narg, arg)), force_reduced(false)
+static StoreLayout wall_layout(int narg, char **arg)
 {
+  StoreLayout layout;
+  layout.width = FixWallWaltonBraun::RECORD * FixWallWaltonBraun::count_planes(narg, arg);
+  layout.restart_columns = StoreLayout::all_columns(layout.width);
+  return layout;
+}
+
+FixWallWaltonBraun::FixWallWaltonBraun(LAMMPS *lmp, int narg, char **arg) :
+    FixPerAtomStore(lmp, narg, arg, wall_layout(narg, arg)), force_reduced(false)
+{
+  const std::string style = "fix wall/walton-braun";
   if (narg < 6)
     error->all(FLERR, "Illegal fix wall/walton-braun command: expected k_L e mu [kt k_S] "
                       "plane px py pz nx ny nz [plane ...]");
-  double k_load = utils::numeric(FLERR, arg[3], false, lmp);
-  double e = utils::numeric(FLERR, arg[4], false, lmp);
-  double mu = utils::numeric(FLERR, arg[5], false, lmp);
-  double k_shear = k_load;
+  WaltonBraun::Coefficients c = WaltonBraun::read_coefficients(error, style, arg + 3);
   int iarg = 6;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "kt") == 0) {
-      if (iarg + 1 >= narg) error->all(FLERR, "fix wall/walton-braun: kt needs a value");
-      k_shear = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (iarg + 1 >= narg) error->all(FLERR, "{}: kt needs a value", style);
+      c.k_shear = PluginArgs::number(error, style + ": kt", arg[iarg + 1]);
       iarg += 2;
     } else if (strcmp(arg[iarg], "plane") == 0) {
-      if (iarg + 6 >= narg)
-        error->all(FLERR, "fix wall/walton-braun: plane needs px py pz nx ny nz");
+      if (iarg + 6 >= narg) error->all(FLERR, "{}: plane needs px py pz nx ny nz", style);
       Plane p;
+      const char *names[6] = {"px", "py", "pz", "nx", "ny", "nz"};
       for (int k = 0; k < 3; k++) {
-        p.point[k] = utils::numeric(FLERR, arg[iarg + 1 + k], false, lmp);
-        p.normal[k] = utils::numeric(FLERR, arg[iarg + 4 + k], false, lmp);
+        p.point[k] = PluginArgs::number(error, fmt::format("{}: plane {}", style, names[k]), arg[iarg + 1 + k]);
+        p.normal[k] = PluginArgs::number(error, fmt::format("{}: plane {}", style, names[3 + k]), arg[iarg + 4 + k]);
       }
       double len = std::sqrt(p.normal[0] * p.normal[0] + p.normal[1] * p.normal[1] +
                              p.normal[2] * p.normal[2]);
-      if (!(len > 0)) error->all(FLERR, "fix wall/walton-braun: plane {} has a zero normal",
-                                 planes.size() + 1);
-      for (double &c : p.normal) c /= len;
+      if (!(len > 0)) error->all(FLERR, "{}: plane {} has a zero normal", style, planes.size() + 1);
+      for (double &component : p.normal) component /= len;
       planes.push_back(p);
       iarg += 7;
     } else {
-      error->all(FLERR, "fix wall/walton-braun: unknown keyword {} (use kt or plane)", arg[iarg]);
+      error->all(FLERR, "{}: unknown keyword {} (use kt or plane)", style, arg[iarg]);
     }
   }
-  if (planes.empty()) error->all(FLERR, "fix wall/walton-braun: give at least one plane");
-  if (k_load <= 0) error->all(FLERR, "fix wall/walton-braun: k_L must be > 0, got {}", k_load);
-  if (e <= 0 || e > 1) error->all(FLERR, "fix wall/walton-braun: e must be in (0, 1], got {}", e);
-  if (mu < 0) error->all(FLERR, "fix wall/walton-braun: mu must be >= 0, got {}", mu);
-  if (k_shear <= 0) error->all(FLERR, "fix wall/walton-braun: kt must be > 0, got {}", k_shear);
-  law = WaltonBraun::make_params(k_load, e, k_shear, mu);
+  if (planes.empty()) error->all(FLERR, "{}: give at least one plane", style);
+  law = WaltonBraun::checked_params(error, style, c);
 
   vector_flag = 1;
   size_vector = 3 * static_cast<int>(planes.size());
@@ -68,6 +73,7 @@ FixWallWaltonBraun::FixWallWaltonBraun(LAMMPS *lmp, int narg, char **arg) :
   extvector = 1;
   local_force.assign(size_vector, 0.0);
   total_force.assign(size_vector, 0.0);
+  allocate();
 }
 
 int FixWallWaltonBraun::setmask()
@@ -109,18 +115,13 @@ void FixWallWaltonBraun::post_force(int)
         rec[DMAX] = rec[XI] = rec[XI + 1] = rec[XI + 2] = 0.0;
         continue;
       }
-      double fn = WaltonBraun::normal_force(law, radius[i] - d, rec[DMAX]);
+      // a resting plane: the contact point's velocity is the ball's own
       double w[3] = {radius[i] * omega[i][0], radius[i] * omega[i][1], radius[i] * omega[i][2]};
-      double vr[3] = {v[i][0] - (w[1] * n[2] - w[2] * n[1]), v[i][1] - (w[2] * n[0] - w[0] * n[2]),
-                      v[i][2] - (w[0] * n[1] - w[1] * n[0])};
-      double vn = vr[0] * n[0] + vr[1] * n[1] + vr[2] * n[2];
-      double *xi = rec + XI;
-      if (!update->setupflag) {    // setup re-evaluates the step the history holds
-        WaltonBraun::rotate_into_plane(xi, n);
-        for (int k = 0; k < 3; k++) xi[k] += (vr[k] - vn * n[k]) * dt;
-      }
-      double ft[3];
-      WaltonBraun::tangential_force(law, fn, xi, ft);
+      double u[3], ft[3];
+      Contact::contact_point_velocity(v[i], w, n, u);
+      // setup re-evaluates the step the history holds
+      double fn = WaltonBraun::contact_step(law, radius[i] - d, n, u, dt, !update->setupflag, rec[DMAX],
+                                            rec + XI, ft);
       double force[3] = {fn * n[0] + ft[0], fn * n[1] + ft[1], fn * n[2] + ft[2]};
       for (int k = 0; k < 3; k++) {
         f[i][k] += force[k];

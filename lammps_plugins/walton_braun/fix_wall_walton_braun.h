@@ -34,6 +34,8 @@ class FixWallWaltonBraun : public FixPerAtomStore {
   WaltonBraun::Params law;
   std::vector<double> local_force, total_force;
   bool force_reduced;
+
+ public:
   static int count_planes(int, char **);
 };
 

@@ -12,8 +12,12 @@
 #include "update.h"
 #include "utils.h"
 
+#include "contact_kinematics.h"
+#include "walton_braun_args.h"
+
 #include <cmath>
 #include <cstring>
+#include <string>
 
 using namespace LAMMPS_NS;
 
@@ -55,31 +59,25 @@ void PairGranWaltonBraun::settings(int narg, char **arg)
   if (narg < 3)
     error->all(FLERR, "Illegal pair_style gran/walton-braun command: expected k_L e mu "
                       "[kt k_S] [contacts N]");
-  k_load = utils::numeric(FLERR, arg[0], false, lmp);
-  restitution = utils::numeric(FLERR, arg[1], false, lmp);
-  mu = utils::numeric(FLERR, arg[2], false, lmp);
-  k_shear = k_load;
+  const std::string style = "pair_style gran/walton-braun";
+  WaltonBraun::Coefficients c = WaltonBraun::read_coefficients(error, style, arg);
   max_contacts = 24;
   for (int iarg = 3; iarg < narg; iarg += 2) {
     if (strcmp(arg[iarg], "kt") != 0 && strcmp(arg[iarg], "contacts") != 0)
-      error->all(FLERR, "pair_style gran/walton-braun: unknown keyword {} (use kt or contacts)",
-                 arg[iarg]);
-    if (iarg + 1 >= narg)
-      error->all(FLERR, "pair_style gran/walton-braun: keyword {} needs a value", arg[iarg]);
+      error->all(FLERR, "{}: unknown keyword {} (use kt or contacts)", style, arg[iarg]);
+    if (iarg + 1 >= narg) error->all(FLERR, "{}: keyword {} needs a value", style, arg[iarg]);
     if (strcmp(arg[iarg], "kt") == 0)
-      k_shear = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      c.k_shear = PluginArgs::number(error, style + ": kt", arg[iarg + 1]);
     else
-      max_contacts = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      max_contacts = static_cast<int>(PluginArgs::integer(error, style + ": contacts", arg[iarg + 1]));
   }
-  if (k_load <= 0) error->all(FLERR, "pair_style gran/walton-braun: k_L must be > 0, got {}", k_load);
-  if (restitution <= 0 || restitution > 1)
-    error->all(FLERR, "pair_style gran/walton-braun: e must be in (0, 1], got {}", restitution);
-  if (mu < 0) error->all(FLERR, "pair_style gran/walton-braun: mu must be >= 0, got {}", mu);
-  if (k_shear <= 0) error->all(FLERR, "pair_style gran/walton-braun: kt must be > 0, got {}", k_shear);
+  law = WaltonBraun::checked_params(error, style, c);
   if (max_contacts < 1 || max_contacts > 1000)
-    error->all(FLERR, "pair_style gran/walton-braun: contacts must be in 1..1000, got {}",
-               max_contacts);
-  law = WaltonBraun::make_params(k_load, restitution, k_shear, mu);
+    error->all(FLERR, "{}: contacts must be in 1..1000, got {}", style, max_contacts);
+  k_load = c.k_load;
+  restitution = c.restitution;
+  k_shear = c.k_shear;
+  mu = c.mu;
 }
 
 void PairGranWaltonBraun::coeff(int narg, char **arg)
@@ -182,23 +180,13 @@ void PairGranWaltonBraun::compute(int eflag, int vflag)
       }
       nnew++;
 
-      double fn = WaltonBraun::normal_force(law, delta, rec[DMAX]);
-
-      // relative velocity of the contact points: v_i - v_j - (r_i w_i + r_j w_j) x n
-      double w[3] = {radius[i] * omega[i][0] + radius[j] * omega[j][0],
-                     radius[i] * omega[i][1] + radius[j] * omega[j][1],
-                     radius[i] * omega[i][2] + radius[j] * omega[j][2]};
-      double vr[3] = {v[i][0] - v[j][0] - (w[1] * n[2] - w[2] * n[1]),
-                      v[i][1] - v[j][1] - (w[2] * n[0] - w[0] * n[2]),
-                      v[i][2] - v[j][2] - (w[0] * n[1] - w[1] * n[0])};
-      double vn = vr[0] * n[0] + vr[1] * n[1] + vr[2] * n[2];
-      double *xi = rec + XI;
-      if (advance) {
-        WaltonBraun::rotate_into_plane(xi, n);
-        for (int k = 0; k < 3; k++) xi[k] += (vr[k] - vn * n[k]) * dt;
-      }
-      double ft[3];
-      WaltonBraun::tangential_force(law, fn, xi, ft);
+      double v_rel[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
+      double w_sum[3] = {radius[i] * omega[i][0] + radius[j] * omega[j][0],
+                         radius[i] * omega[i][1] + radius[j] * omega[j][1],
+                         radius[i] * omega[i][2] + radius[j] * omega[j][2]};
+      double u[3], ft[3];
+      Contact::contact_point_velocity(v_rel, w_sum, n, u);
+      double fn = WaltonBraun::contact_step(law, delta, n, u, dt, advance, rec[DMAX], rec + XI, ft);
 
       double fx = fn * n[0] + ft[0], fy = fn * n[1] + ft[1], fz = fn * n[2] + ft[2];
       f[i][0] += fx;

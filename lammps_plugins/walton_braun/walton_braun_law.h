@@ -16,6 +16,8 @@
 #ifndef GRANULAR_AVALANCHES_WALTON_BRAUN_LAW_H
 #define GRANULAR_AVALANCHES_WALTON_BRAUN_LAW_H
 
+#include "contact_kinematics.h"
+
 #include <cmath>
 
 namespace WaltonBraun {
@@ -75,6 +77,27 @@ inline void rotate_into_plane(double xi[3], const double n[3])
     double scale = std::sqrt(before / after);
     for (int k = 0; k < 3; k++) xi[k] *= scale;
   }
+}
+
+// One step of one contact: overlap delta > 0 along the unit normal n (from
+// the other body to this one), contact-point velocity u of this body
+// relative to the other (contact_kinematics.h). With advance, the spring is
+// turned into the current tangent plane and stretched by the slip over dt
+// (the setup force call re-evaluates a step the history already holds and
+// must not). The contact's history is delta_max (largest overlap so far)
+// and xi (the spring's displacement). Returns F_n; ft receives F_t.
+inline double contact_step(const Params &p, double delta, const double n[3], const double u[3],
+                           double dt, bool advance, double &delta_max, double xi[3], double ft[3])
+{
+  const double fn = normal_force(p, delta, delta_max);
+  if (advance) {
+    double slip[3];
+    Contact::tangential(u, n, slip);
+    rotate_into_plane(xi, n);
+    for (int k = 0; k < 3; k++) xi[k] += slip[k] * dt;
+  }
+  tangential_force(p, fn, xi, ft);
+  return fn;
 }
 
 // Contact duration of a head-on collision of reduced mass m: a quarter period

@@ -1,7 +1,7 @@
 /* Registers pair_style gran/walton-braun, fix wall/walton-braun and the
  * pair style's history store (fix walton-braun/history) with LAMMPS. */
 
-#include "../plugin_api.h"
+#include "plugin_api.h"
 #include "fix_peratom_store.h"
 #include "fix_wall_walton_braun.h"
 #include "lammps_version.h"

@@ -1,0 +1,175 @@
+/* fix rotation/retard: the per-atom contact sums the law reads (contact
+ * count, sum of centre relative speeds, sum of contact-point slip speeds),
+ * from pair neighbours in overlap and from the wall fixes' contact data,
+ * and the ghost communication they need. */
+
+#include "fix_rotation_retard.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "force.h"
+#include "neigh_list.h"
+
+#include "contact_kinematics.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+
+// Sum over overlapping neighbour pairs of the contact count and, where the
+// parameter set of either atom reads them, the centre relative speed
+// |v_i - v_j| and the shear speed at the contact point. Skipping the speeds
+// where no set reads them (e.g. the ball-ball rows of Table 2) is what keeps
+// this loop cheap next to the pair style's own.
+void FixRotationRetard::accumulate_pair_contacts()
+{
+  double **x = atom->x, **v = atom->v, **omega = atom->omega;
+  double *radius = atom->radius;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const bool any_speeds = speeds_used;
+  double *flat = nmax_sums ? &sums[0][0] : nullptr;    // contiguous rows: no pointer chase per j
+
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const int *jlist = list->firstneigh[i];
+    const int jnum = list->numneigh[i];
+    const double xi = x[i][0], yi = x[i][1], zi = x[i][2], ri = radius[i];
+    const bool i_reads = any_speeds && speed_flag[i] != 0.0;
+    double count_i = 0.0, vrel_i = 0.0, vshear_i = 0.0;    // kept in registers
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2];
+      const double rsq = dx * dx + dy * dy + dz * dz;
+      const double radsum = ri + radius[j];
+      if (rsq >= radsum * radsum) continue;
+
+      const bool to_j = newton_pair || j < nlocal;
+      count_i += 1.0;
+      if (to_j) flat[NSUMS * j + COUNT] += 1.0;
+      if (!i_reads && !(any_speeds && speed_flag[j] != 0.0)) continue;
+
+      const double v_rel[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
+      const double r = sqrt(rsq);
+      const double rinv = r > 0.0 ? 1.0 / r : 0.0;
+      const double n[3] = {dx * rinv, dy * rinv, dz * rinv};    // from j to i
+      const double w_sum[3] = {ri * omega[i][0] + radius[j] * omega[j][0],
+                               ri * omega[i][1] + radius[j] * omega[j][1],
+                               ri * omega[i][2] + radius[j] * omega[j][2]};
+      double s[3];
+      Contact::slip(v_rel, w_sum, n, s);
+      const double vrel = sqrt(Contact::dot(v_rel, v_rel));
+      const double vshear = sqrt(Contact::dot(s, s));
+      vrel_i += vrel;
+      vshear_i += vshear;
+      if (to_j) {
+        flat[NSUMS * j + VREL] += vrel;
+        flat[NSUMS * j + VSHEAR] += vshear;
+      }
+    }
+    sums[i][COUNT] += count_i;
+    sums[i][VREL] += vrel_i;
+    sums[i][VSHEAR] += vshear_i;
+  }
+}
+
+// Owned atoms, one pass: wall contacts (column 1 of each wall fix's per-atom
+// array), the speed flag, and the wall terms of the sums. Walls are taken as
+// stationary, as every wall of the study-001 scenes is; the contact normal
+// comes from the contact point on the wall (columns 5-7).
+void FixRotationRetard::start_sums_with_walls()
+{
+  double **x = atom->x, **v = atom->v, **omega = atom->omega;
+  double *radius = atom->radius;
+  const int nlocal = atom->nlocal;
+  const int nwalls = static_cast<int>(walls.size());
+
+  for (int i = 0; i < nlocal; i++) {
+    double *s = sums[i];
+    int nwall = 0;
+    for (int w = 0; w < nwalls; w++) {
+      double **contact = walls[w]->array_atom;
+      if (contact && contact[i][0] > 0.0) nwall++;
+    }
+    store[i][WALL_CONTACTS] = nwall;
+    s[COUNT] = nwall;
+    s[VREL] = s[VSHEAR] = 0.0;
+    const bool reads = nwall > 0 ? bw_reads_speeds : bb_reads_speeds;
+    speed_flag[i] = reads ? 1.0 : 0.0;
+    if (!reads || nwall == 0) continue;
+
+    for (int w = 0; w < nwalls; w++) {
+      double **contact = walls[w]->array_atom;
+      if (!contact || contact[i][0] <= 0.0) continue;
+      double n[3] = {x[i][0] - contact[i][4], x[i][1] - contact[i][5], x[i][2] - contact[i][6]};
+      const double d = sqrt(Contact::dot(n, n));
+      const double dinv = d > 0.0 ? 1.0 / d : 0.0;
+      for (double &component : n) component *= dinv;
+      const double w_sum[3] = {radius[i] * omega[i][0], radius[i] * omega[i][1], radius[i] * omega[i][2]};
+      double slip[3];
+      Contact::slip(v[i], w_sum, n, slip);
+      s[VREL] += sqrt(Contact::dot(v[i], v[i]));
+      s[VSHEAR] += sqrt(Contact::dot(slip, slip));
+    }
+  }
+  // ghosts collect pair terms for their owners (reverse comm, newton on)
+  const int nall = nlocal + atom->nghost;
+  if (force->newton_pair && nall > nlocal)
+    memset(&sums[nlocal][0], 0, sizeof(double) * NSUMS * (nall - nlocal));
+}
+
+int FixRotationRetard::pack_forward_comm(int n, int *list_, double *buf, int, int *)
+{
+  double **v = atom->v, **omega = atom->omega;
+  int m = 0;
+  for (int k = 0; k < n; k++) {
+    const int j = list_[k];
+    buf[m++] = v[j][0];
+    buf[m++] = v[j][1];
+    buf[m++] = v[j][2];
+    buf[m++] = omega[j][0];
+    buf[m++] = omega[j][1];
+    buf[m++] = omega[j][2];
+    buf[m++] = speed_flag[j];
+  }
+  return m;
+}
+
+void FixRotationRetard::unpack_forward_comm(int n, int first, double *buf)
+{
+  double **v = atom->v, **omega = atom->omega;
+  int m = 0;
+  for (int i = first; i < first + n; i++) {
+    v[i][0] = buf[m++];
+    v[i][1] = buf[m++];
+    v[i][2] = buf[m++];
+    omega[i][0] = buf[m++];
+    omega[i][1] = buf[m++];
+    omega[i][2] = buf[m++];
+    speed_flag[i] = buf[m++];
+  }
+}
+
+int FixRotationRetard::pack_reverse_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++) {
+    buf[m++] = sums[i][COUNT];
+    buf[m++] = sums[i][VREL];
+    buf[m++] = sums[i][VSHEAR];
+  }
+  return m;
+}
+
+void FixRotationRetard::unpack_reverse_comm(int n, int *list_, double *buf)
+{
+  int m = 0;
+  for (int k = 0; k < n; k++) {
+    const int j = list_[k];
+    sums[j][COUNT] += buf[m++];
+    sums[j][VREL] += buf[m++];
+    sums[j][VSHEAR] += buf[m++];
+  }
+}
+

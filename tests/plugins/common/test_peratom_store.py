@@ -1,0 +1,26 @@
+"""The common per-atom store: a restart read back with another width stops with both widths."""
+
+import pytest
+
+from workflows.deck_runner import DeckError, run_deck
+
+DECK = "tests/decks/peratom_store_restart.in"
+
+
+def test_same_width_reads_back(out):
+    run = run_deck(DECK, out, {"width_after": 3})
+    assert "read back with width 3" in run.output
+
+
+@pytest.mark.parametrize("width", [2, 5])
+def test_another_width_names_both(out, width):
+    with pytest.raises(DeckError) as err:
+        run_deck(DECK, out, {"width_after": width})
+    assert (f"Fix walton-braun/history: the restart file holds 3 values per atom, this run needs {width}"
+            in err.value.output)
+
+
+def test_width_must_be_an_integer(out):
+    with pytest.raises(DeckError) as err:
+        run_deck(DECK, out, {"width_after": "wide"})
+    assert "Fix walton-braun/history: width expects an integer, got 'wide'" in err.value.output
