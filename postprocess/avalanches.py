@@ -27,6 +27,7 @@ from scipy.signal import find_peaks
 from scipy.spatial import Delaunay, QhullError
 
 from postprocess.analysis import Analysis, Param
+from postprocess.params import check_positive
 
 
 def alpha_shape(points: np.ndarray, alpha: float) -> tuple[float, np.ndarray]:
@@ -112,8 +113,7 @@ class Avalanches(Analysis):
             raise ValueError(f"centre must be two coordinates, got {values['centre']!r}")
         if values["vthresh"] < 0:
             raise ValueError(f"vthresh must be >= 0, got {values['vthresh']}")
-        if values["drum_radius"] is not None and values["drum_radius"] <= 0:
-            raise ValueError(f"drum_radius must be > 0, got {values['drum_radius']}")
+        check_positive(values, "drum_radius", "alpha", "wall_clearance")
         values["centre"] = tuple(float(c) for c in values["centre"])
         values["omega"] = float(values["omega"])
         return values

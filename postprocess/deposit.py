@@ -2,10 +2,10 @@
 
 Why: without rolling resistance (study 003's contact law has none) a disc
 that leaves the mass rolls on a flat bed for ever, so by t* = 250 a share
-of the discs has rolled far away from the deposit (measured in
-decks/bidisperse.in at the small preset: 18-48 % of the discs, ending up to
-2000 d_s past a deposit whose front is at 60-290 d_s). They carry the
-whole-mass centre of mass downstream and halve mu = H_cm / L_cm. Study 003
+of the discs has rolled far past the deposit (how many and how far is
+measured in decks/README.md, "Measurements behind deck choices"). They
+carry the whole-mass centre of mass downstream and lower mu = H_cm / L_cm.
+Study 003
 (section 4.4) measures the deposit length "without taking into account the
 sparse particles that rolled individually"; we apply the same selection to
 the centre-of-mass runout and to the basal layer's length.

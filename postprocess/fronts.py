@@ -26,7 +26,7 @@ import numpy as np
 from scipy.signal import find_peaks
 
 from postprocess.analysis import Analysis, Param
-from postprocess.params import axis
+from postprocess.params import axis, check_positive
 
 
 def front_line(across, along, radius, bin_width):
@@ -137,9 +137,7 @@ class Fronts(Analysis):
                              f"got {values['across_axis']!r}, {values['along_axis']!r}")
         if len(values["grid"]) != 2 or min(values["grid"]) < 2:
             raise ValueError(f"grid must be two cell counts >= 2, got {values['grid']!r}")
-        for name in ("bin_width", "prominence"):
-            if values[name] is not None and values[name] <= 0:
-                raise ValueError(f"{name} must be > 0, got {values[name]}")
+        check_positive(values, "bin_width", "prominence")
         return values
 
     def report(self):

@@ -34,6 +34,13 @@ def check_percentiles(values: dict) -> None:
         raise ValueError("need 0 <= rear_percentile < front_percentile <= 100")
 
 
+def check_positive(values: dict, *names: str) -> None:
+    """Each named parameter is None (its default is chosen from the frame) or > 0."""
+    for name in names:
+        if values[name] is not None and values[name] <= 0:
+            raise ValueError(f"{name} must be > 0, got {values[name]}")
+
+
 def axis(name: str, default, help: str) -> Param:
     """An axis parameter; default None means 'the analysis chooses from the frame'."""
     return Param(name, default, help, parse=str, choices=AXES if default is not None else AXES + (None,))

@@ -9,6 +9,7 @@ from __future__ import annotations
 import matplotlib
 
 matplotlib.use("Agg")
+import matplotlib.patches  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
@@ -26,14 +27,20 @@ def speed_bands(speed: np.ndarray, vmax: float | None = None) -> np.ndarray:
     return np.where(fraction <= 0, 0, np.clip(np.ceil(fraction * 4).astype(int), 1, 4))
 
 
-def force_time(obstacles: dict, path) -> None:
+def unit_label(quantity: str, unit: str | None) -> str:
+    """An axis label with its unit; without one, the deck's own units are meant."""
+    return f"{quantity} [{unit}]" if unit else f"{quantity} (deck units)"
+
+
+def force_time(obstacles: dict, path, force_unit: str | None = None, time_unit: str | None = None) -> None:
+    """Normal and shear force on each obstacle against time (study 001, eq. 4 and Fig. 8)."""
     fig, axes = plt.subplots(2, 1, sharex=True, figsize=(7, 5))
     for name, series in obstacles.items():
         axes[0].plot(series["time"], series["normal"], label=name)
         axes[1].plot(series["time"], series["shear"], label=name)
-    axes[0].set_ylabel("normal force")
-    axes[1].set_ylabel("shear force")
-    axes[1].set_xlabel("time")
+    axes[0].set_ylabel(unit_label("normal force F_n", force_unit))
+    axes[1].set_ylabel(unit_label("shear force F_s", force_unit))
+    axes[1].set_xlabel(unit_label("time t", time_unit))
     axes[0].legend()
     save_figure(fig, path)
     plt.close(fig)
@@ -52,7 +59,8 @@ def lorenz_curves(results: dict, path) -> None:
     plt.close(fig)
 
 
-def deposit_map(frame, flow_axis: str, vertical_axis: str, path) -> None:
+def deposit_map(frame, flow_axis: str, vertical_axis: str, path, length_unit: str | None = None) -> None:
+    """Side view of a frame, particles in the five speed bands of study 001."""
     speed = np.sqrt(sum((frame[c] ** 2 for c in ("vx", "vy", "vz") if c in frame),
                         np.zeros(frame.natoms)))
     bands = speed_bands(speed)
@@ -60,22 +68,31 @@ def deposit_map(frame, flow_axis: str, vertical_axis: str, path) -> None:
     ax.scatter(frame[flow_axis], frame[vertical_axis], s=2,
                c=[SPEED_BAND_COLOURS[b] for b in bands])
     ax.set_aspect("equal")
-    ax.set_xlabel(flow_axis)
-    ax.set_ylabel(vertical_axis)
+    ax.set_xlabel(unit_label(f"{flow_axis} (flow)", length_unit))
+    ax.set_ylabel(unit_label(vertical_axis, length_unit))
     save_figure(fig, path)
     plt.close(fig)
 
 
-def deposit_plan(frame, path, across: str = "y", along: str = "x", height: str = "z") -> None:
-    """Plan view of a deposit (study 001, Figs. 7 and 10), balls coloured by height."""
+def deposit_plan(frame, path, across: str = "y", along: str = "x", height: str = "z",
+                 length_unit: str | None = None, obstacles=()) -> None:
+    """Plan view of a deposit (study 001, Figs. 7 and 10), balls coloured by height.
+
+    ``obstacles``: (name, along_lo, along_hi, across_lo, across_hi) footprints
+    drawn over the balls, e.g. the dam the deposit piles against.
+    """
     fig, ax = plt.subplots(figsize=(9, 4))
     order = np.argsort(frame[height])
     points = ax.scatter(frame[along][order], frame[across][order], s=1.5,
                         c=frame[height][order], cmap="viridis")
-    fig.colorbar(points, ax=ax, label=height)
+    fig.colorbar(points, ax=ax, label=unit_label(f"height {height}", length_unit))
+    for name, a0, a1, c0, c1 in obstacles:
+        ax.add_patch(matplotlib.patches.Rectangle((a0, c0), a1 - a0, c1 - c0, fill=False,
+                                                  edgecolor="k", lw=1.2))
+        ax.annotate(name, ((a0 + a1) / 2, c1), ha="center", va="bottom", fontsize=8)
     ax.set_aspect("equal")
-    ax.set_xlabel(along)
-    ax.set_ylabel(across)
+    ax.set_xlabel(unit_label(f"{along} (down the chute)", length_unit))
+    ax.set_ylabel(unit_label(f"{across} (across)", length_unit))
     save_figure(fig, path)
     plt.close(fig)
 

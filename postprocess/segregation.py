@@ -22,7 +22,7 @@ import math
 import numpy as np
 
 from postprocess.analysis import Analysis, Param
-from postprocess.params import THRESHOLD, axis
+from postprocess.params import THRESHOLD, axis, check_positive
 from postprocess.particles import frame_dimension, split_threshold
 
 
@@ -72,9 +72,7 @@ class Segregation(Analysis):
     has_plot = True
 
     def _check(self, values):
-        for name in ("layer", "threshold"):
-            if values[name] is not None and values[name] <= 0:
-                raise ValueError(f"{name} must be > 0, got {values[name]}")
+        check_positive(values, "layer", "threshold")
         return values
 
     def csv_rows(self):

@@ -4,7 +4,7 @@ from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
@@ -13,3 +13,17 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 def out(tmp_path):
     """A fresh output folder for one deck run."""
     return tmp_path / "out"
+
+
+@pytest.fixture
+def refused(out):
+    """Run a deck that must stop; returns (exit code, its output). The table-driven
+    bad-input tests of every deck and style assert their exact messages on it."""
+    from workflows.deck_runner import DeckError, run_deck
+
+    def run(deck, variables=None, nprocs=1):
+        with pytest.raises(DeckError) as err:
+            run_deck(deck, out, variables, nprocs)
+        return err.value.returncode, err.value.output
+
+    return run

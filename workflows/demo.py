@@ -54,6 +54,17 @@ def dam_normal(angle_deg: float) -> tuple[float, float, float]:
     return (math.cos(theta), 0.0, -math.sin(theta))
 
 
+def dam_footprint(record: dict) -> tuple:
+    """The dam's footprint in plan (decks/include/bed_block.in): its upstream face
+    at block_x, block_len along the bed (inclined by its rotation), block_wid across."""
+    def number(name):    # "formula value"; a rotation variable's value reads "(undefined)" after the run
+        return float(str(record["variables"][name]).split()[0])
+
+    x0, length, phi = number("block_x"), number("block_len"), number("phi_dam_region")
+    y, width = number("block_y"), number("block_wid")
+    return ("dam", x0, x0 + length * math.cos(phi), y - width / 2, y + width / 2)
+
+
 def collect_snapshots(run_dir: Path, dest: Path, dt: float) -> list[Path]:
     dest.mkdir(parents=True, exist_ok=True)
     copied = []
@@ -78,12 +89,12 @@ def summarise(run_dir: Path, out: Path) -> dict:
 
     impact = Impact(normal=dam_normal(angle)).run([read_force_file(run_dir / "forces.txt")])
     dam = impact.results.obstacles["forces"]
-    force_time({"dam": dam}, out / "dam_force.png")
+    force_time({"dam": dam}, out / "dam_force.png", force_unit="N", time_unit="s")
 
     runout = Runout(flow_axis="x", vertical_axis="z", density=density, dt=dt)
     runout.run(iter_frames(run_dir / "dump.flow"))
     deposit = read_last(run_dir / "dump.deposit")
-    deposit_plan(deposit, out / "deposit_map.png")
+    deposit_plan(deposit, out / "deposit_map.png", length_unit="m", obstacles=[dam_footprint(record)])
     y = deposit["y"]
     snapshots = collect_snapshots(run_dir, out / "snapshots", dt)
     x_runout_start = bed_end_of_transition_x(angle)

@@ -5,7 +5,7 @@
  * reads: lammpsplugin_init() is looked up by name in the shared object and
  * handed a callback, to which each style registers one descriptor.
  * The field order and types must match LAMMPS's own, or the loader reads
- * garbage; tests/test_plugin_loading.py proves the match on every build. */
+ * garbage; tests/plugins/test_plugin_loading.py proves the match on every build. */
 
 #ifndef GRANULAR_AVALANCHES_PLUGIN_API_H
 #define GRANULAR_AVALANCHES_PLUGIN_API_H

@@ -2,7 +2,7 @@
 
 import pytest
 
-from workflows.deck_runner import DeckError, run_deck
+from workflows.deck_runner import run_deck
 
 DECK = "tests/decks/peratom_store_restart.in"
 
@@ -13,14 +13,11 @@ def test_same_width_reads_back(out):
 
 
 @pytest.mark.parametrize("width", [2, 5])
-def test_another_width_names_both(out, width):
-    with pytest.raises(DeckError) as err:
-        run_deck(DECK, out, {"width_after": width})
-    assert (f"Fix walton-braun/history: the restart file holds 3 values per atom, this run needs {width}"
-            in err.value.output)
+def test_another_width_names_both(refused, width):
+    _, output = refused(DECK, {"width_after": width})
+    assert f"Fix walton-braun/history: the restart file holds 3 values per atom, this run needs {width}" in output
 
 
-def test_width_must_be_an_integer(out):
-    with pytest.raises(DeckError) as err:
-        run_deck(DECK, out, {"width_after": "wide"})
-    assert "Fix walton-braun/history: width expects an integer, got 'wide'" in err.value.output
+def test_width_must_be_an_integer(refused):
+    _, output = refused(DECK, {"width_after": "wide"})
+    assert "Fix walton-braun/history: width expects an integer, got 'wide'" in output

@@ -2,7 +2,7 @@
 
 import pytest
 
-from workflows.deck_runner import DeckError, run_deck
+from workflows.deck_runner import run_deck
 
 DECK = "tests/decks/retard_bad_input.in"
 BB = "bb zeta 0 kv 0 lambda 0.1 vstart 0 vstop 0"
@@ -54,11 +54,9 @@ CASES = [
 
 
 @pytest.mark.parametrize("args,variables,message", CASES, ids=[c[2][21:60] for c in CASES])
-def test_bad_input_stops_with_its_message(args, variables, message, out):
-    with pytest.raises(DeckError) as err:
-        run_deck(DECK, out, {"args": args, **variables})
-    assert err.value.returncode == 1
-    assert f"ERROR: {message}" in err.value.output
+def test_bad_input_stops_with_its_message(args, variables, message, refused):
+    code, output = refused(DECK, {"args": args, **variables})
+    assert code == 1 and f"ERROR: {message}" in output
 
 
 def test_the_scaffold_itself_runs_with_good_arguments(out):

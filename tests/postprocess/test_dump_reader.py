@@ -13,7 +13,7 @@ import postprocess.io.dump as dump
 import postprocess.io.dump_text as dump_text
 from postprocess.io.dump import DumpFormatError, iter_frames, read_last
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def frame_text(step, rows, columns="id type x y", box="pp pp ff"):

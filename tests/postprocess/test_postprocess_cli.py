@@ -9,7 +9,7 @@ import pytest
 
 from postprocess.cli import main
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def dump_text(frames, columns="id type x y z vx vy radius"):

@@ -4,7 +4,7 @@ import pytest
 
 from postprocess.io.dump import iter_frames
 from postprocess.io.forcefile import read_force_file
-from workflows.deck_runner import DeckError, run_deck
+from workflows.deck_runner import run_deck
 
 DECK = "decks/channel.in"
 
@@ -26,9 +26,7 @@ def test_tiny_channel_produces_forces_and_dump(out, nprocs):
     ({"angle": -10}, "channel: -var angle must be between 0 and 90 degrees, got -10"),
     ({"cs": "cs9"}, "channel: no case-study set decks/include/rotation/cs9.in (use cs1..cs8)"),
 ])
-def test_bad_input_stops_before_any_run(out, variables, message):
-    with pytest.raises(DeckError) as err:
-        run_deck(DECK, out, variables)
-    assert err.value.returncode == 2
-    assert f"ERROR: {message}" in err.value.output
-    assert "Setting up Verlet run" not in err.value.output
+def test_bad_input_stops_before_any_run(refused, variables, message):
+    code, output = refused(DECK, variables)
+    assert code == 2 and f"ERROR: {message}" in output
+    assert "Setting up Verlet run" not in output

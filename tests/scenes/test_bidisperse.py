@@ -8,7 +8,7 @@ import pytest
 
 from postprocess.io.dump import Trajectory, iter_frames, read_last
 from postprocess.runout import Runout
-from workflows.deck_runner import DeckError, run_deck
+from workflows.deck_runner import run_deck
 
 DECK = "decks/bidisperse.in"
 TAN30 = math.tan(math.radians(30))
@@ -55,12 +55,10 @@ def test_tiny_bidisperse_runs_and_flows(out, nprocs):
     ({"kL": -1}, "bidisperse: kL, dt_factor and t_end must be > 0"),
     ({"box_len": 1}, "discs fit in the fill box; raise box_len"),
 ])
-def test_bad_input_stops_before_any_run(out, variables, message):
-    with pytest.raises(DeckError) as err:
-        run_deck(DECK, out, variables)
-    assert err.value.returncode == 2
-    assert f"ERROR: {message}" in err.value.output or message in err.value.output
-    assert "Setting up Verlet run" not in err.value.output
+def test_bad_input_stops_before_any_run(refused, variables, message):
+    code, output = refused(DECK, variables)
+    assert code == 2 and message in output
+    assert "Setting up Verlet run" not in output
 
 
 @pytest.mark.parametrize("init,nprocs", [("small_bottom", 1), ("small_top", 1), ("small_top", 2)])

@@ -8,7 +8,7 @@ import pytest
 
 from postprocess.io.dump import iter_frames
 from postprocess.io.forcefile import read_force_file
-from workflows.deck_runner import DeckError, run_deck
+from workflows.deck_runner import run_deck
 
 CHUTE, PSM = "decks/chute.in", "decks/psm.in"
 DENSITY_CS6 = 3030.0
@@ -115,9 +115,7 @@ def test_tiny_psm_without_matrix_has_zero_row_forces(out):
     (PSM, {"psm": 3}, "psm: -var psm must be 0 or 1, got 3"),
     (PSM, {"psm_s0": 1.2}, "psm: -var psm_s0 = 1.2 m puts the matrix off the incline"),
 ])
-def test_bad_input_stops_before_any_run(out, deck, variables, message):
-    with pytest.raises(DeckError) as err:
-        run_deck(deck, out, variables)
-    assert err.value.returncode == 2
-    assert f"ERROR: {message}" in err.value.output
-    assert "Setting up Verlet run" not in err.value.output
+def test_bad_input_stops_before_any_run(refused, deck, variables, message):
+    code, output = refused(deck, variables)
+    assert code == 2 and f"ERROR: {message}" in output
+    assert "Setting up Verlet run" not in output

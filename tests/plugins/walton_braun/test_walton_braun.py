@@ -84,10 +84,9 @@ def test_restart_keeps_the_contact_history(tmp_path):
     ({"pair_extra": "stiff"}, "pair_style gran/walton-braun: unknown keyword stiff (use kt or contacts)"),
     ({"contacts": 0}, "pair_style gran/walton-braun: contacts must be in 1..1000, got 0"),
 ])
-def test_bad_pair_input(out, variables, message):
-    with pytest.raises(DeckError) as err:
-        run_deck(DECK, out, variables)
-    assert message in err.value.output
+def test_bad_pair_input(refused, variables, message):
+    _, output = refused(DECK, variables)
+    assert message in output
 
 
 def test_contacts_overflow_names_the_atom_and_the_keyword(out):

@@ -7,7 +7,7 @@ from pathlib import Path
 
 from workflows.lammps_env import executable
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 CLEAN_ENV = {k: v for k, v in os.environ.items()
              if k not in ("LD_LIBRARY_PATH", "LAMMPS_PLUGIN_PATH")}
 

@@ -5,7 +5,7 @@ from pathlib import Path
 
 import numpy as np
 
-LIB = Path(__file__).resolve().parent.parent / "lammps_plugins" / "build" / "librpykernel.so"
+LIB = Path(__file__).resolve().parents[3] / "lammps_plugins" / "build" / "librpykernel.so"
 _lib = ctypes.CDLL(str(LIB))
 _d = ctypes.POINTER(ctypes.c_double)
 _lib.rpy_product.argtypes = [ctypes.c_int, _d, _d, _d, ctypes.c_double, ctypes.c_int, ctypes.c_double,

@@ -13,7 +13,7 @@ import pytest
 
 from workflows.sweep import main
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 DECK = "decks/validation/collision.in"
 
 
