@@ -17,7 +17,17 @@ and the front line is the most advanced particle edge in each strip across x.
   refined by a parabola through the peak and its neighbours.
 * Velocity field in the frame moving with the avalanche (its mean velocity
   subtracted) on a ``grid`` of cells, and its vorticity dv_y/dx - dv_x/dy
-  (central differences; empty cells are NaN).
+  (central differences; empty cells are NaN); the circulation of each half
+  left and right of the axis of motion and the vortex centres
+  (postprocess/vortices.py): the study's vortex pair has opposite signs.
+* Front amplitude: the RMS of the front line about its mean, per frame; its
+  growth rate s (amplitude ~ exp(s t)) is fitted over the first
+  ``growth_window`` of the run (the linear starter's instability).
+* Rear speed: the mean downstream speed of the rear ``rear_fraction`` of the
+  particles (by downstream position) minus the centroid's; > 0 when the rear
+  is pushed forward (the study: more so for larger particles).
+* Heads' width and thickness over the mean radius a, and the linear fit of
+  head width against particles per head (the study: linear), with R^2.
 """
 
 from __future__ import annotations
@@ -26,7 +36,9 @@ import numpy as np
 from scipy.signal import find_peaks
 
 from postprocess.analysis import Analysis, Param
+from postprocess.fits import growth_rate, linear_fit
 from postprocess.params import axis, check_positive
+from postprocess.vortices import vortex_pair
 
 
 def front_line(across, along, radius, bin_width):
@@ -126,9 +138,15 @@ class Fronts(Analysis):
         Param("bin_width", None, "strip width of the front line (default one mean diameter)"),
         Param("prominence", None, "least prominence of a head (default one mean diameter)"),
         Param("grid", (20, 20), "cells of the velocity field", parse=int, nargs=2, metavar=("NX", "NY")),
+        Param("growth_window", 0.5, "share of the run, from its start, over which the front amplitude's "
+                                    "growth rate is fitted"),
+        Param("rear_fraction", 0.1, "share of the particles, from the rear, whose speed is the rear speed"),
     )
-    scalars = ("head_count", "wavelength", "front_mean")
-    series_columns = ("timestep", "front_mean", "head_count", "wavelength")
+    scalars = ("head_count", "wavelength", "front_mean", "front_amplitude", "growth_rate", "growth_r2",
+               "circulation_left", "circulation_right", "rear_speed", "head_fit_slope", "head_fit_r2",
+               "mean_radius")
+    series_columns = ("timestep", "time", "front_mean", "front_amplitude", "head_count", "wavelength",
+                      "circulation_left", "circulation_right", "rear_speed")
     has_plot = True
 
     def _check(self, values):
@@ -138,6 +156,9 @@ class Fronts(Analysis):
         if len(values["grid"]) != 2 or min(values["grid"]) < 2:
             raise ValueError(f"grid must be two cell counts >= 2, got {values['grid']!r}")
         check_positive(values, "bin_width", "prominence")
+        for name in ("growth_window", "rear_fraction"):
+            if not 0 < values[name] <= 1:
+                raise ValueError(f"{name} must be in (0, 1], got {values[name]}")
         return values
 
     def report(self):
@@ -157,7 +178,8 @@ class Fronts(Analysis):
         across = frame[self.across_axis]
         along = self.downstream * frame[self.along_axis]
         radius = frame["radius"] if "radius" in frame else np.zeros(frame.natoms)
-        diameter = 2 * radius.mean() if radius.any() else 1.0
+        a = float(radius.mean())
+        diameter = 2 * a if a > 0 else 1.0
         positions, front = front_line(across, along, radius, self.bin_width or diameter)
         mean_front = float(np.nanmean(front))
         line = front - mean_front
@@ -166,21 +188,36 @@ class Fronts(Analysis):
             inside = (across >= head["left"]) & (across <= head["right"]) \
                 & (along + radius - mean_front >= head["base"])
             head["particles"] = int(inside.sum())
-        result = {"timestep": frame.timestep, "front_mean": self.downstream * mean_front,
+            head["width_over_a"] = head["width"] / a if a > 0 else None
+            head["thickness_over_a"] = head["thickness"] / a if a > 0 else None
+        result = {"timestep": frame.timestep,
+                  "time": frame.time if frame.time is not None else float(frame.timestep),
+                  "front_mean": self.downstream * mean_front, "mean_radius": a,
+                  "front_amplitude": float(np.sqrt(np.nanmean(line**2))),
                   "positions": positions.tolist(), "front": line.tolist(), "heads": heads,
-                  "head_count": len(heads)}
+                  "head_count": len(heads), "circulation_left": None, "circulation_right": None,
+                  "vortex_left": None, "vortex_right": None, "rear_speed": None}
         try:
             result["wavelength"] = float(dominant_wavelength(positions, line))
         except ValueError:
             result["wavelength"] = None
         velocities = [f"v{self.across_axis}", f"v{self.along_axis}"]
         if all(v in frame for v in velocities):
-            result["velocity_field"] = velocity_field(across, along, frame[velocities[0]],
-                                                      self.downstream * frame[velocities[1]], self.grid)
+            v_along = self.downstream * frame[velocities[1]]
+            field = velocity_field(across, along, frame[velocities[0]], v_along, self.grid)
+            result["velocity_field"] = field
+            result.update(vortex_pair(field, float(across.mean())))
+            rear = along <= np.quantile(along, self.rear_fraction)
+            result["rear_speed"] = float(v_along[rear].mean() - v_along.mean())
         self._frames.append(result)
 
     def _conclude(self):
         last = dict(self._frames[-1])
-        last["series"] = [{k: f[k] for k in ("timestep", "front_mean", "head_count", "wavelength")}
-                          for f in self._frames]
+        keys = self.series_columns
+        last["series"] = [{k: f[k] for k in keys} for f in self._frames]
+        growth = growth_rate([f["time"] for f in self._frames],
+                             [f["front_amplitude"] for f in self._frames], self.growth_window)
+        last.update(growth_rate=growth["rate"], growth_r2=growth["r2"], growth_fit=growth)
+        fit = linear_fit([h["particles"] for h in last["heads"]], [h["width"] for h in last["heads"]])
+        last.update(head_fit=fit, head_fit_slope=fit["slope"], head_fit_r2=fit["r2"])
         return last

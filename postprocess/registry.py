@@ -6,13 +6,15 @@ from postprocess.analysis import Analysis
 from postprocess.avalanches import Avalanches
 from postprocess.deck_result import DeckResult
 from postprocess.fronts import Fronts
+from postprocess.headtail import HeadTail
 from postprocess.impact import Impact
 from postprocess.packing import Packing
 from postprocess.runout import Runout
 from postprocess.segregation import Segregation
 
 ANALYSES: dict[str, type[Analysis]] = {cls.name: cls for cls in
-                                       (Runout, Impact, Segregation, Packing, Fronts, Avalanches, DeckResult)}
+                                       (Runout, Impact, Segregation, Packing, Fronts, HeadTail, Avalanches,
+                                        DeckResult)}
 
 
 def analysis_class(name: str) -> type[Analysis]:

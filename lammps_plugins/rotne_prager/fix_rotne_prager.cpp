@@ -35,7 +35,7 @@ StoreLayout hydro_layout()
 
 FixRotnePrager::FixRotnePrager(LAMMPS *lmp, int narg, char **arg) :
     FixPerAtomStore(lmp, narg, arg, hydro_layout()), mu(0.0), kn(0.0), have_kn(false), wall(false),
-    wall_z(0.0), method(RPY::DIRECT), theta(0.0), cutoff(0.0), dtcheck(true), dtfactor(0.5),
+    wall_z(0.0), method(RPY::DIRECT), theta(0.0), cutoff(0.0), self_only(false), dtcheck(true), dtfactor(0.5),
     vector_out{0, 0, 0, 0, 0}, eval_ms(0.0)
 {
   if (!atom->radius_flag)
@@ -92,6 +92,15 @@ FixRotnePrager::FixRotnePrager(LAMMPS *lmp, int narg, char **arg) :
       } else {
         error->all(FLERR, "Fix rotne/prager: method must be direct, tree or cutoff, got '{}'", value);
       }
+    } else if (strcmp(key, "interaction") == 0) {
+      if (!value) error->all(FLERR, "Fix rotne/prager: interaction needs full or self");
+      if (strcmp(value, "full") == 0)
+        self_only = false;
+      else if (strcmp(value, "self") == 0)
+        self_only = true;
+      else
+        error->all(FLERR, "Fix rotne/prager: interaction must be full or self, got '{}'", value);
+      iarg += 2;
     } else if (strcmp(key, "dtcheck") == 0) {
       if (!value) error->all(FLERR, "Fix rotne/prager: dtcheck needs no or yes FACTOR");
       if (strcmp(value, "no") == 0) {
@@ -106,7 +115,7 @@ FixRotnePrager::FixRotnePrager(LAMMPS *lmp, int narg, char **arg) :
         error->all(FLERR, "Fix rotne/prager: dtcheck must be no or yes FACTOR, got '{}'", value);
       }
     } else {
-      error->all(FLERR, "Fix rotne/prager: unknown keyword '{}' (expected mu, kn, wall, method or dtcheck)", key);
+      error->all(FLERR, "Fix rotne/prager: unknown keyword '{}' (expected mu, kn, wall, method, interaction or dtcheck)", key);
     }
   }
   if (!have_mu) error->all(FLERR, "Fix rotne/prager: missing required keyword mu (fluid viscosity)");
@@ -175,19 +184,22 @@ void FixRotnePrager::check_atoms()
   }
 }
 
-// checked once per run, before the first step: radii, wall, time step
+// checked once per run, before the first step: radii, wall, time step; then
+// the velocities of the configuration as it stands (M F from the setup
+// forces), so that a run 0 reports them and not zeros
 void FixRotnePrager::setup(int)
 {
   check_atoms();
+  evaluate(false);
 }
 
 // Gather the group by atom ID, compute the owned rows, move the owned atoms.
 void FixRotnePrager::initial_integrate(int)
 {
-  evaluate();
+  evaluate(true);
 }
 
-void FixRotnePrager::evaluate()
+void FixRotnePrager::evaluate(bool move)
 {
   double **x = atom->x, **v = atom->v, **f = atom->f;
   double *radius = atom->radius;
@@ -253,7 +265,9 @@ void FixRotnePrager::evaluate()
   gv.assign(3 * static_cast<size_t>(nmine), 0.0);
   std::vector<int> rows(nmine);
   for (int k = 0; k < nmine; k++) rows[k] = row_of_rank[first_packed + k];
-  if (method == RPY::DIRECT && !wall) {
+  if (self_only) {
+    // free-draining control: v_i = M_ii F_i, set below with the self term
+  } else if (method == RPY::DIRECT && !wall) {
     // free space: M_ij = M_ji, so the ranks share the pairs and sum the rows
     std::vector<double> part(3 * static_cast<size_t>(total), 0.0), all(3 * static_cast<size_t>(total));
     RPY::product_symmetric(sys, me, nprocs, part.data());
@@ -264,7 +278,7 @@ void FixRotnePrager::evaluate()
     RPY::product(sys, method, method == RPY::TREE ? theta : cutoff, rows.data(), nmine, gv.data());
   }
 
-  // move and report
+  // velocities, the move (unless at setup) and the report
   const double dt = update->dt;
   double vmax = 0.0, vsum[3] = {0.0, 0.0, 0.0};
   int k = 0;
@@ -275,11 +289,11 @@ void FixRotnePrager::evaluate()
     double vself[3] = {0.0, 0.0, 0.0};
     self.apply_add(&gf[3 * row], vself);
     for (int d = 0; d < 3; d++) {
-      double vd = gv[3 * k + d];
+      double vd = self_only ? vself[d] : gv[3 * k + d];
       if (two_d && d == 2) vd = 0.0;
       v[i][d] = vd;
       store[i][d] = (two_d && d == 2) ? 0.0 : vd - vself[d];
-      x[i][d] += dt * vd;
+      if (move) x[i][d] += dt * vd;
       vsum[d] += vd;
     }
     vmax = std::max(vmax, std::sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]));

@@ -34,6 +34,7 @@ class FixRotnePrager : public FixPerAtomStore {
   double wall_z;
   RPY::Method method;
   double theta, cutoff;
+  bool self_only;    // interaction self: M_ii only, the free-draining control
   bool dtcheck;
   double dtfactor;
 
@@ -46,7 +47,7 @@ class FixRotnePrager : public FixPerAtomStore {
   std::vector<double> sendbuf, recvbuf;
 
   void check_atoms();
-  void evaluate();
+  void evaluate(bool move);
 };
 
 }    // namespace LAMMPS_NS

@@ -153,6 +153,26 @@ def test_fix_velocities_match_pygrpy(out):
     np.testing.assert_allclose(x1, x + 1e-6 * v, rtol=0, atol=1e-14)
 
 
+def test_run_0_velocities_are_those_of_the_first_step(out):
+    """Setup sets v = M F of the configuration as built; the first step moves with the same v."""
+    run_deck(DECK, out, {"layout": "random", "n": 60, "mu": 0.8})
+    setup, first_step = frames(out)
+    v0 = np.column_stack([setup["vx"], setup["vy"], setup["vz"]])
+    v1 = np.column_stack([first_step["vx"], first_step["vy"], first_step["vz"]])
+    assert np.abs(v0).max() > 0
+    np.testing.assert_allclose(v0, v1, rtol=0, atol=1e-12 * np.abs(v1).max())
+
+
+@pytest.mark.parametrize("layout", ["random", "layer"])
+def test_interaction_self_is_free_draining_stokes_drag(out, layout):
+    run_deck(DECK, out, {"layout": layout, "n": 60, "mu": 0.8, "interaction": "self"})
+    for frame in frames(out):
+        drag = 6 * math.pi * 0.8 * frame["radius"]
+        for v, f in (("vx", "fx"), ("vy", "fy")):
+            np.testing.assert_allclose(frame[v], frame[f] / drag, rtol=1e-12, atol=0)
+        assert np.abs(frame["f_rp[1]"]).max() < 1e-12 * np.abs(frame["vx"]).max()    # no interaction
+
+
 def test_fix_pair_side_by_side(out):
     run_deck(DECK, out, {"layout": "pair", "r": 3.0})
     vy = frames(out)[1]["vy"]
@@ -218,7 +238,9 @@ BAD = [
     ("mu 1 dtcheck yes 0.5", "Fix rotne/prager: dtcheck yes needs the contact stiffness: add kn K, or use dtcheck no"),
     ("mu 1 dtcheck maybe", "Fix rotne/prager: dtcheck must be no or yes FACTOR, got 'maybe'"),
     ("mu 1 kn -5 dtcheck no", "Fix rotne/prager: kn must be > 0, got -5"),
-    ("mu 1 speed 3", "Fix rotne/prager: unknown keyword 'speed' (expected mu, kn, wall, method or dtcheck)"),
+    ("mu 1 speed 3", "Fix rotne/prager: unknown keyword 'speed' (expected mu, kn, wall, method, interaction or dtcheck)"),
+    ("mu 1 interaction none", "Fix rotne/prager: interaction must be full or self, got 'none'"),
+    ("mu 1 interaction", "Fix rotne/prager: interaction needs full or self"),
     ("mu 1 method tree 0.5 wall noslip -3", "Fix rotne/prager: method tree is for free space"),
 ]
 
