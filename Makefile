@@ -10,7 +10,7 @@ FASTPARSE := postprocess/io/_native/libgafastparse.so
 
 SWEEP   ?= workflows/sweeps/bidisperse_coarse.toml
 
-.PHONY: setup plugins test demo validate bench bench-scenes sweep clean
+.PHONY: setup plugins test demo validate bench bench-scenes sweep study000 clean
 
 setup: $(STAMP) plugins
 
@@ -53,6 +53,15 @@ bench: setup
 bench-scenes: setup
 	$(VPY) bench/bench_scene_error.py --np $(NP)
 	$(VPY) bench/bench_bidisperse_error.py --np $(NP)
+	$(VPY) bench/bench_fronts_error.py
+
+# study 000 at the study's N: the three fronts sweeps (resumable), then the
+# report (results/000_fronts/, the "Study 000" section of decks/README.md)
+study000: setup
+	$(VPY) -m workflows.sweep workflows/sweeps/fronts_circular_paper.toml --jobs $(NP)
+	$(VPY) -m workflows.sweep workflows/sweeps/fronts_triangle_paper.toml --jobs $(NP)
+	$(VPY) -m workflows.sweep workflows/sweeps/fronts_linear_paper.toml --jobs $(NP)
+	$(VPY) -m workflows.fronts_report
 
 clean:
 	$(MAKE) -C lammps_plugins clean

@@ -27,7 +27,7 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
-sys.path.insert(0, str(ROOT / "tests"))
+sys.path.insert(0, str(ROOT / "tests" / "plugins" / "rotne_prager"))
 
 import rpy_lib  # noqa: E402
 from workflows.deck_runner import lmp_command  # noqa: E402

@@ -20,13 +20,21 @@ def linear_fit(x, y) -> dict:
 
 
 def growth_rate(time, amplitude, window: float) -> dict:
-    """Rate s of amplitude ~ exp(s t), fitted to log(amplitude) over the first ``window``
-    fraction of the time span (the early, linear phase of an instability)."""
+    """Rate s of amplitude ~ exp(s t), fitted to log(amplitude) over the early phase.
+
+    A starter's own disorder first relaxes, so the phase starts at the
+    smallest amplitude of the first half of the run, and spans ``window`` of
+    the time left from there. Returns the rate, the fit's R^2, the points
+    used and the phase's start and end.
+    """
     t, a = np.asarray(time, float), np.asarray(amplitude, float)
-    if len(t) < 3:
-        return {"rate": None, "r2": None, "points": int(len(t)), "until": None}
-    until = t[0] + window * (t[-1] - t[0])
-    keep = (t <= until) & np.isfinite(a) & (a > 0)
+    none = {"rate": None, "r2": None, "points": int(len(t)), "since": None, "until": None}
+    if len(t) < 3 or not np.any(np.isfinite(a) & (a > 0)):
+        return none
+    first_half = t <= t[0] + 0.5 * (t[-1] - t[0])
+    start = int(np.nanargmin(np.where(first_half & (a > 0), a, np.nan)))
+    until = t[start] + window * (t[-1] - t[start])
+    keep = (t >= t[start]) & (t <= until) & np.isfinite(a) & (a > 0)
     fit = linear_fit(t[keep], np.log(a[keep]))
     return {"rate": fit["slope"], "r2": fit["r2"], "points": fit["points"],
-            "until": float(until) if math.isfinite(until) else None}
+            "since": float(t[start]), "until": float(until) if math.isfinite(until) else None}

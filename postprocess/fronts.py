@@ -20,12 +20,15 @@ and the front line is the most advanced particle edge in each strip across x.
   (central differences; empty cells are NaN); the circulation of each half
   left and right of the axis of motion and the vortex centres
   (postprocess/vortices.py): the study's vortex pair has opposite signs.
-* Front amplitude: the RMS of the front line about its mean, per frame; its
-  growth rate s (amplitude ~ exp(s t)) is fitted over the first
-  ``growth_window`` of the run (the linear starter's instability).
+* Front amplitude: the RMS of the front line about its mean (or about its
+  running mean over ``detrend``), per frame; its growth rate s (amplitude ~
+  exp(s t)) is fitted over the early phase (postprocess/fits.py: from the
+  smallest amplitude, after the starter's own disorder has relaxed, over
+  ``growth_window`` of the time left): the linear starter's instability.
 * Rear speed: the mean downstream speed of the rear ``rear_fraction`` of the
-  particles (by downstream position) minus the centroid's; > 0 when the rear
-  is pushed forward (the study: more so for larger particles).
+  particles (by downstream position) minus the centroid's (``centroid_speed``,
+  the mean); > 0 when the rear is pushed forward (the study: more so for
+  larger particles), < 0 when it is left behind.
 * Heads' width and thickness over the mean radius a, and the linear fit of
   head width against particles per head (the study: linear), with R^2.
 """
@@ -50,6 +53,17 @@ def front_line(across, along, radius, bin_width):
     np.maximum.at(front, index, along + radius)
     front[np.isinf(front)] = np.nan
     return lo + (np.arange(nbins) + 0.5) * bin_width, front
+
+
+def running_mean(positions, values, width):
+    """The mean of ``values`` (NaN-aware) over a window of ``width`` centred at each position."""
+    good = np.isfinite(values)
+    v = np.interp(positions, positions[good], values[good])
+    spacing = positions[1] - positions[0] if len(positions) > 1 else width
+    half = max(int(round(0.5 * width / spacing)), 1)
+    padded = np.pad(v, half, mode="edge")
+    kernel = np.ones(2 * half + 1) / (2 * half + 1)
+    return np.convolve(padded, kernel, mode="valid")
 
 
 def dominant_wavelength(positions, values):
@@ -138,12 +152,17 @@ class Fronts(Analysis):
         Param("bin_width", None, "strip width of the front line (default one mean diameter)"),
         Param("prominence", None, "least prominence of a head (default one mean diameter)"),
         Param("grid", (20, 20), "cells of the velocity field", parse=int, nargs=2, metavar=("NX", "NY")),
-        Param("growth_window", 0.5, "share of the run, from its start, over which the front amplitude's "
-                                    "growth rate is fitted"),
+        Param("detrend", None, "width of a running mean subtracted from the front line before heads, "
+                               "amplitude and wavelength are measured (default: the mean only); it "
+                               "removes the band-wide bow of a linear starter"),
+        Param("edge", 0.0, "share of the front line's bins left out at each end (a band's lagging ends)"),
+        Param("growth_window", 0.5, "share of the run after the smallest amplitude over which the "
+                                    "front amplitude's growth rate is fitted"),
         Param("rear_fraction", 0.1, "share of the particles, from the rear, whose speed is the rear speed"),
     )
     scalars = ("head_count", "wavelength", "front_mean", "front_amplitude", "growth_rate", "growth_r2",
-               "circulation_left", "circulation_right", "rear_speed", "head_fit_slope", "head_fit_r2",
+               "circulation_left", "circulation_right", "rear_speed", "centroid_speed", "head_fit_slope",
+               "head_fit_r2",
                "mean_radius")
     series_columns = ("timestep", "time", "front_mean", "front_amplitude", "head_count", "wavelength",
                       "circulation_left", "circulation_right", "rear_speed")
@@ -155,7 +174,9 @@ class Fronts(Analysis):
                              f"got {values['across_axis']!r}, {values['along_axis']!r}")
         if len(values["grid"]) != 2 or min(values["grid"]) < 2:
             raise ValueError(f"grid must be two cell counts >= 2, got {values['grid']!r}")
-        check_positive(values, "bin_width", "prominence")
+        check_positive(values, "bin_width", "prominence", "detrend")
+        if not 0 <= values["edge"] < 0.5:
+            raise ValueError(f"edge must be in [0, 0.5), got {values['edge']}")
         for name in ("growth_window", "rear_fraction"):
             if not 0 < values[name] <= 1:
                 raise ValueError(f"{name} must be in (0, 1], got {values[name]}")
@@ -181,8 +202,11 @@ class Fronts(Analysis):
         a = float(radius.mean())
         diameter = 2 * a if a > 0 else 1.0
         positions, front = front_line(across, along, radius, self.bin_width or diameter)
+        cut = int(self.edge * len(positions))
+        if cut:
+            positions, front = positions[cut:-cut], front[cut:-cut]
         mean_front = float(np.nanmean(front))
-        line = front - mean_front
+        line = front - (running_mean(positions, front, self.detrend) if self.detrend else mean_front)
         heads = find_heads(positions, line, self.prominence or diameter)
         for head in heads:    # particles of the head: between its troughs, ahead of its base
             inside = (across >= head["left"]) & (across <= head["right"]) \
@@ -196,7 +220,7 @@ class Fronts(Analysis):
                   "front_amplitude": float(np.sqrt(np.nanmean(line**2))),
                   "positions": positions.tolist(), "front": line.tolist(), "heads": heads,
                   "head_count": len(heads), "circulation_left": None, "circulation_right": None,
-                  "vortex_left": None, "vortex_right": None, "rear_speed": None}
+                  "vortex_left": None, "vortex_right": None, "rear_speed": None, "centroid_speed": None}
         try:
             result["wavelength"] = float(dominant_wavelength(positions, line))
         except ValueError:
@@ -208,6 +232,7 @@ class Fronts(Analysis):
             result["velocity_field"] = field
             result.update(vortex_pair(field, float(across.mean())))
             rear = along <= np.quantile(along, self.rear_fraction)
+            result["centroid_speed"] = float(v_along.mean())
             result["rear_speed"] = float(v_along[rear].mean() - v_along.mean())
         self._frames.append(result)
 

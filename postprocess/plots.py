@@ -124,3 +124,82 @@ def mu_against(values, mus, parameter: str, path, groups=None, quantity: str = "
     save_figure(fig, path)
     plt.close(fig)
     return lines
+
+
+def velocity_field_plot(field: dict, vortices: dict, path, length_unit: str | None = None,
+                        title: str = "") -> None:
+    """The velocity field in the frame moving with the avalanche, streamlines and vortex
+    centres (study 000, Fig. 1a); ``vortices`` is postprocess.vortices.vortex_pair's result."""
+    ex, ey = np.asarray(field["x_edges"]), np.asarray(field["y_edges"])
+    cx, cy = 0.5 * (ex[1:] + ex[:-1]), 0.5 * (ey[1:] + ey[:-1])
+    u, v = np.nan_to_num(np.asarray(field["u"], float)), np.nan_to_num(np.asarray(field["v"], float))
+    w = np.asarray(field["vorticity"], float)
+    fig, ax = plt.subplots(figsize=(5, 6))
+    mesh = ax.pcolormesh(ex, ey, w, cmap="coolwarm", shading="flat",
+                         vmin=-np.nanmax(np.abs(w)), vmax=np.nanmax(np.abs(w)))
+    ax.streamplot(cx, cy, u, v, color="k", linewidth=0.6, density=1.2)
+    for side, marker in (("left", "o"), ("right", "s")):
+        centre = vortices.get(f"vortex_{side}")
+        if centre:
+            ax.plot(*centre, marker, color="gold", mec="k", ms=9,
+                    label=f"{side}: Gamma = {vortices[f'circulation_{side}']:.3g}")
+    fig.colorbar(mesh, ax=ax, label="vorticity (1/time)")
+    ax.set_xlabel(unit_label("across the slope x", length_unit))
+    ax.set_ylabel(unit_label("downstream", length_unit))
+    ax.set_aspect("equal")
+    ax.legend(fontsize=7, loc="lower right")
+    ax.set_title(title, fontsize=9)
+    save_figure(fig, path)
+    plt.close(fig)
+
+
+def front_lines(snapshots, path, length_unit: str | None = None) -> None:
+    """Front lines at several times, offset for reading, with their heads marked (study 000,
+    Fig. 1b); ``snapshots``: (label, positions, line, heads) per time."""
+    fig, ax = plt.subplots(figsize=(9, 5))
+    step = max((np.nanmax(np.abs(line)) for _, _, line, _ in snapshots), default=1.0) * 2.5
+    for k, (label, positions, line, heads) in enumerate(snapshots):
+        offset = -k * step
+        ax.plot(positions, np.asarray(line, float) + offset, lw=1, label=label)
+        ax.plot([h["position"] for h in heads], [h["peak"] + offset for h in heads], "v", color="k", ms=4)
+    ax.set_xlabel(unit_label("across the slope x", length_unit))
+    ax.set_ylabel(unit_label("front line s(x), offset per time", length_unit))
+    ax.legend(fontsize=7)
+    save_figure(fig, path)
+    plt.close(fig)
+
+
+def head_width_fit(particles, widths, fit: dict, path, length_unit: str | None = None) -> None:
+    """Head width against particles per head, with the least-squares line (study 000)."""
+    fig, ax = plt.subplots(figsize=(5, 4))
+    ax.plot(particles, widths, "o", ms=4, alpha=0.7)
+    if fit.get("slope") is not None:
+        xs = np.array([0, max(particles)])
+        ax.plot(xs, fit["slope"] * xs + fit["intercept"], "k-",
+                label=f"w = {fit['slope']:.3g} n + {fit['intercept']:.3g}, R^2 = {fit['r2']:.2f}")
+        ax.legend(fontsize=8)
+    ax.set_xlabel("particles in the head n")
+    ax.set_ylabel(unit_label("head width w", length_unit))
+    save_figure(fig, path)
+    plt.close(fig)
+
+
+def head_tail_plot(frame, profiles: dict, path, length_unit: str | None = None,
+                   speed_unit: str | None = None) -> None:
+    """A model II snapshot coloured by along-slope speed, with its thickness and speed
+    profiles (study 000, Fig. 2b); ``profiles`` is postprocess.headtail's result."""
+    fig, axes = plt.subplots(3, 1, sharex=True, figsize=(9, 7))
+    points = axes[0].scatter(frame["x"], frame["y"], s=3, c=frame["vx"], cmap="viridis")
+    fig.colorbar(points, ax=axes, location="right", label=unit_label("along-slope speed", speed_unit))
+    axes[0].set_aspect("equal")
+    axes[0].set_ylabel(unit_label("height y", length_unit))
+    axes[1].plot(profiles["positions"], profiles["thickness"], "k-")
+    axes[1].set_ylabel(unit_label("thickness", length_unit))
+    axes[2].plot(profiles["positions"], profiles["speed"], "b-")
+    if profiles.get("speed_peak") is not None:
+        axes[2].axvline(profiles["speed_peak"], color="r", lw=0.8, label="speed peak")
+        axes[2].legend(fontsize=8)
+    axes[2].set_ylabel(unit_label("mean along-slope speed", speed_unit))
+    axes[2].set_xlabel(unit_label("along the slope x", length_unit))
+    save_figure(fig, path)
+    plt.close(fig)

@@ -88,3 +88,86 @@ def test_fronts_cli(tmp_path):
     assert main(["fronts", str(path), "--json", str(out), "--plot", str(tmp_path / "f.png")]) == 0
     res = json.loads(out.read_text())
     assert res["head_count"] == 8 and res["wavelength"] == pytest.approx(10.0, rel=0.02)
+
+
+# ---- circulation, growth, head fit, head-tail on constructed fields ----------------------
+
+def grid_field(u, v, n=40, half=1.0):
+    """A velocity field sampled by particles on a grid over [-half, half]^2."""
+    xs = np.linspace(-half, half, n)
+    gx, gy = np.meshgrid(xs, xs)
+    return gx.ravel(), gy.ravel(), u(gx, gy).ravel(), v(gx, gy).ravel()
+
+
+def test_a_rigid_translation_has_no_circulation():
+    from postprocess.fronts import velocity_field
+    from postprocess.vortices import vortex_pair
+
+    x, y, u, v = grid_field(lambda x, y: 0 * x + 3.0, lambda x, y: 0 * x - 2.0)
+    pair = vortex_pair(velocity_field(x, y, u, v, (20, 20)), 0.0)
+    assert pair["circulation_left"] == pytest.approx(0, abs=1e-9)
+    assert pair["circulation_right"] == pytest.approx(0, abs=1e-9)
+
+
+def test_a_vortex_pair_has_opposite_circulations_and_its_centres():
+    """Two Lamb-Oseen vortices, +1 at (-0.5, 0) and -1 at (0.5, 0) (core 0.1): circulations of
+    opposite sign, equal size by symmetry, centred on the cores."""
+    from postprocess.fronts import velocity_field
+    from postprocess.vortices import vortex_pair
+
+    def swirl(x, y, cx, sign):
+        r2 = (x - cx) ** 2 + y**2
+        g = sign * (1 - np.exp(-r2 / 0.01)) / (2 * np.pi * r2)
+        return -g * y, g * (x - cx)
+
+    def u(x, y):
+        return swirl(x, y, -0.5, 1)[0] + swirl(x, y, 0.5, -1)[0]
+
+    def v(x, y):
+        return swirl(x, y, -0.5, 1)[1] + swirl(x, y, 0.5, -1)[1]
+
+    x, y, uu, vv = grid_field(u, v, n=80)    # an even count: no sample on the axis or a core
+    pair = vortex_pair(velocity_field(x, y, uu, vv, (40, 40)), 0.0)
+    assert pair["circulation_left"] > 0 > pair["circulation_right"]
+    assert pair["circulation_left"] == pytest.approx(-pair["circulation_right"], rel=0.02)
+    np.testing.assert_allclose(pair["vortex_left"], [-0.5, 0.0], atol=0.05)
+    np.testing.assert_allclose(pair["vortex_right"], [0.5, 0.0], atol=0.05)
+
+
+def test_growth_rate_of_an_exponential_and_a_line_fit():
+    from postprocess.fits import growth_rate, linear_fit
+
+    t = np.linspace(0, 2, 21)
+    growth = growth_rate(t, 0.01 * np.exp(1.7 * t), window=0.5)
+    assert growth["rate"] == pytest.approx(1.7, rel=1e-12) and growth["points"] == 11
+    fit = linear_fit([1, 2, 3, 4], [3, 5, 7, 9])
+    assert (fit["slope"], fit["intercept"], fit["r2"]) == pytest.approx((2.0, 1.0, 1.0))
+    assert linear_fit([1], [2])["slope"] is None
+
+
+def test_sinusoidal_front_amplitude_is_its_rms():
+    f = wavy_avalanche(wavelength=10.0, amplitude=3.0)
+    res = Fronts(bin_width=0.5, prominence=1.0).run([f]).results
+    assert res.front_amplitude == pytest.approx(3.0 / math.sqrt(2), rel=0.05)
+
+
+def test_head_tail_profiles_of_a_constructed_wedge():
+    """A wedge thickening downstream, then cut at x = 20: the head is the first bin of the
+    wedge's top, the tail's mean that of the thinner part; the speed peaks at x = 15.5. Bins
+    are one diameter wide from the rearmost centre (0.5), so bin centres sit at whole x."""
+    from postprocess.headtail import HeadTail
+
+    xs, ys, vs = [], [], []
+    for x in np.arange(0.5, 20.5, 1.0):
+        layers = int(1 + x // 4)
+        for k in range(layers):
+            xs.append(x)
+            ys.append(0.5 + k)
+            vs.append(1.0 + np.exp(-((x - 15.5) ** 2)))
+    f = Frame(timestep=0, box=np.zeros((3, 2)),
+              columns={"x": np.array(xs), "y": np.array(ys), "vx": np.array(vs), "radius": np.full(len(xs), 0.5)})
+    res = HeadTail().run([f]).results
+    assert res.head_thickness == pytest.approx(5.0)        # five layers of unit discs
+    assert res.head_position == pytest.approx(17.0)
+    assert res.speed_peak == pytest.approx(16.0) and res.speed_peak_behind_front == pytest.approx(4.0)
+    assert res.head_to_tail > 1.5
