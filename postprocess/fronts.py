@@ -206,11 +206,13 @@ class Fronts(Analysis):
         if cut:
             positions, front = positions[cut:-cut], front[cut:-cut]
         mean_front = float(np.nanmean(front))
-        line = front - (running_mean(positions, front, self.detrend) if self.detrend else mean_front)
+        reference = running_mean(positions, front, self.detrend) if self.detrend else np.full(len(front), mean_front)
+        line = front - reference
         heads = find_heads(positions, line, self.prominence or diameter)
+        # each particle's leading edge on the line's scale (above the mean or the running mean)
+        edge_height = along + radius - np.interp(across, positions, reference)
         for head in heads:    # particles of the head: between its troughs, ahead of its base
-            inside = (across >= head["left"]) & (across <= head["right"]) \
-                & (along + radius - mean_front >= head["base"])
+            inside = (across >= head["left"]) & (across <= head["right"]) & (edge_height >= head["base"])
             head["particles"] = int(inside.sum())
             head["width_over_a"] = head["width"] / a if a > 0 else None
             head["thickness_over_a"] = head["thickness"] / a if a > 0 else None

@@ -12,7 +12,9 @@ the tail's mean (the occupied bins upstream of the head). The study finds a
 head-tail structure (a thick head, a thin elongated tail) and along-slope
 velocity "peaks inside the avalanche", not at its front: ``speed_peak``
 is where u is largest, ``speed_peak_behind_front`` its distance behind the
-front (the most downstream particle edge), in mean diameters.
+front (the most downstream particle edge), in mean diameters, and
+``peak_over_front`` the peak speed over that of the frontmost occupied bin
+(1 when the front is fastest).
 """
 
 from __future__ import annotations
@@ -56,9 +58,9 @@ class HeadTail(Analysis):
         Param("bin_width", None, "bin width along the flow (default one mean diameter)"),
     )
     scalars = ("head_thickness", "tail_thickness", "head_to_tail", "head_position", "front",
-               "speed_peak", "speed_peak_behind_front", "length")
+               "speed_peak", "speed_peak_behind_front", "peak_over_front", "length")
     series_columns = ("timestep", "time", "front", "head_position", "head_thickness", "tail_thickness",
-                      "head_to_tail", "speed_peak", "speed_peak_behind_front")
+                      "head_to_tail", "speed_peak", "speed_peak_behind_front", "peak_over_front")
     csv_columns = ("position", "thickness", "speed")    # the last frame's profiles
 
     def _check(self, values):
@@ -88,7 +90,7 @@ class HeadTail(Analysis):
                "head_position": self.downstream * float(at[head]),
                "head_thickness": float(thickness[head]),
                "tail_thickness": float(tail.mean()) if tail.size else None,
-               "speed_peak": None, "speed_peak_behind_front": None,
+               "speed_peak": None, "speed_peak_behind_front": None, "peak_over_front": None,
                "positions": (self.downstream * at).tolist(), "thickness": thickness.tolist(),
                "speed": mean_speed.tolist()}
         row["head_to_tail"] = row["head_thickness"] / row["tail_thickness"] if row["tail_thickness"] else None
@@ -96,6 +98,9 @@ class HeadTail(Analysis):
             peak = int(np.nanargmax(mean_speed))
             row["speed_peak"] = self.downstream * float(at[peak])
             row["speed_peak_behind_front"] = float((front - at[peak]) / diameter)
+            frontmost = int(np.flatnonzero(np.isfinite(mean_speed))[-1])
+            if mean_speed[frontmost] > 0:
+                row["peak_over_front"] = float(mean_speed[peak] / mean_speed[frontmost])
         self._frames.append(row)
 
     def _conclude(self):

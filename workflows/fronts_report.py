@@ -124,8 +124,9 @@ def summarise_linear(products: dict) -> dict:
 
 
 def summarise_triangle(products: dict) -> dict:
-    return {p["variables"]["size"]: {k: p[k] for k in ("head_thickness", "tail_thickness", "head_to_tail",
-                                                        "speed_peak_behind_front", "length")}
+    return {p["variables"]["size"]: {k: p.get(k) for k in ("head_thickness", "tail_thickness", "head_to_tail",
+                                                            "speed_peak_behind_front", "peak_over_front",
+                                                            "length")}
             | {"run": name} for name, p in products.items()}
 
 
@@ -205,12 +206,12 @@ def markdown(summary: dict) -> str:
     if t:
         lines += ["**Triangle (model II)**: the study finds a head-tail structure and along-slope speed "
                   "peaks inside the avalanche.", "",
-                  "| size | head thickness / tail thickness | speed peak behind the front (diameters) |",
-                  "|---|---|---|"]
+                  "| size | head thickness / tail thickness | speed peak behind the front (diameters) | "
+                  "peak speed / front speed |", "|---|---|---|---|"]
         for size in ("small", "medium", "large", "mixed"):
             if size in t:
                 lines.append(f"| {size} | {_fmt(t[size]['head_to_tail'])} | "
-                             f"{_fmt(t[size]['speed_peak_behind_front'])} |")
+                             f"{_fmt(t[size]['speed_peak_behind_front'])} | {_fmt(t[size].get('peak_over_front'))} |")
         lines.append("")
     lines += ["Figures: `results/000_fronts/figures/`.", "", END]
     return "\n".join(lines)

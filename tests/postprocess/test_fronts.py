@@ -171,3 +171,19 @@ def test_head_tail_profiles_of_a_constructed_wedge():
     assert res.head_position == pytest.approx(17.0)
     assert res.speed_peak == pytest.approx(16.0) and res.speed_peak_behind_front == pytest.approx(4.0)
     assert res.head_to_tail > 1.5
+    assert res.peak_over_front == pytest.approx(2.0, rel=1e-3)      # 1 + e^0 against about 1
+
+
+def test_detrending_removes_a_bow_and_keeps_the_heads_and_their_particles():
+    straight = wavy_avalanche(wavelength=10.0, amplitude=3.0)
+    bowed = Frame(timestep=0, box=np.zeros((3, 2)),
+                  columns={**straight.columns, "y": straight["y"] + 0.004 * (straight["x"] - 37.5) ** 2})
+    plain = Fronts(bin_width=0.5, prominence=1.0).run([straight]).results
+    detrended = Fronts(bin_width=0.5, prominence=1.0, detrend=10.0, edge=0.1).run([bowed]).results
+    # the edge cut keeps the middle 80 % of the bins, 7.5 <= x <= 67.5
+    inner = [h for h in plain["heads"] if 7.5 <= h["position"] <= 67.5]
+    assert detrended["head_count"] == len(inner)
+    # heads cut by the edge hold fewer; the whole ones hold what the straight front's do
+    assert [h["particles"] for h in detrended["heads"][1:-1]] == \
+        pytest.approx([h["particles"] for h in inner[1:-1]], rel=0.1)
+    assert min(h["particles"] for h in detrended["heads"]) > 0

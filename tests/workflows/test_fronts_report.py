@@ -12,7 +12,7 @@ def test_section_is_replaced_between_its_markers(tmp_path):
     text = readme.read_text()
     assert text.count(BEGIN) == 1 and "old numbers" not in text
     assert text.startswith("# Scenes\n\nbefore") and text.rstrip().endswith("after")
-    assert "| medium | 2.5 | 3 |" in text
+    assert "| medium | 2.5 | 3 | n/a |" in text
 
 
 def test_linear_summary_pools_heads_per_interaction():
