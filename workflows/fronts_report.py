@@ -7,8 +7,8 @@ Inputs: the runs of workflows/sweeps/fronts_{circular,linear,triangle}_paper.tom
 (``make sweep SWEEP=...``). Each run is analysed with its spec's analysis and
 parameters; its product (scalars, heads, series; no fields) is written to
 ``results/000_fronts/<spec>/<label>.json`` with the run's variables and
-revision, so the committed products stand behind every number of the
-report. ``summary.json`` gathers the figures the section quotes; the
+revision, and the sweep's index.csv beside them, so the committed products
+stand behind every number of the report. ``summary.json`` gathers the figures the section quotes; the
 section itself is rewritten between its markers in decks/README.md.
 """
 
@@ -213,6 +213,13 @@ def markdown(summary: dict) -> str:
                 lines.append(f"| {size} | {_fmt(t[size]['head_to_tail'])} | "
                              f"{_fmt(t[size]['speed_peak_behind_front'])} | {_fmt(t[size].get('peak_over_front'))} |")
         lines.append("")
+    if summary.get("bench"):
+        lines += ["**Speed against error** (`results/000_fronts/bench_fronts_error.txt`, from "
+                  "`python bench/bench_fronts_error.py`): the defaults stay at direct with dt x 0.1. "
+                  "The longer steps change the linear front little and cost less (the table), but a "
+                  "packing at rest blows up at 0.25 (\"Measurements behind deck choices\"); at this N "
+                  "on one core the tree gains little over direct.", "", "```",
+                  *summary["bench"].strip().splitlines(), "```", ""]
     lines += ["Figures: `results/000_fronts/figures/`.", "", END]
     return "\n".join(lines)
 
@@ -247,6 +254,10 @@ def main(argv=None) -> int:
             folder = args.results / spec_name
             folder.mkdir(parents=True, exist_ok=True)
             write_json(folder / f"{name}.json", products[name], sort_keys=True)
+        index = args.out / spec_name / "index.csv"
+        if index.exists():    # the sweep's own index (variables, scalars, wall time) beside the products
+            (args.results / spec_name).mkdir(parents=True, exist_ok=True)
+            (args.results / spec_name / "index.csv").write_bytes(index.read_bytes())
         if products:
             summary[kind] = summarisers[kind](products)
             drawn += draw(kind, runs, args.results / "figures", summary)
@@ -254,6 +265,9 @@ def main(argv=None) -> int:
     if not summary:
         print("fronts_report: no finished runs under", args.out, file=sys.stderr)
         return 1
+    bench = args.results / "bench_fronts_error.txt"
+    if bench.exists():
+        summary["bench"] = bench.read_text()
     write_json(args.results / "summary.json", summary, sort_keys=True)
     write_section(args.readme, markdown(summary))
     print(f"summary {args.results / 'summary.json'}; figures {', '.join(p.name for p in drawn)}; "

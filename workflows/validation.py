@@ -132,14 +132,16 @@ def rolling_onset(mu_roll: float, out: Path, nprocs: int = 1, iterations: int = 
                  0.5 * (lo + hi), abs_tol=1.0)
 
 
-def heap_angles(out: Path, nprocs: int = 1) -> dict[str, float]:
-    """Angle of repose [deg] of the poured heap with free and with retarded rotation."""
+def heap_angles(out: Path, nprocs: int = 1, seed: int | None = None) -> dict[str, float]:
+    """Angle of repose [deg] of the poured heap with free and with retarded rotation
+    (the deck's own seed unless one is given)."""
     from postprocess.io.dump import read_last
     from postprocess.repose import heap_angle
 
     angles = {}
     for rotation in ("free", "retarded"):
-        run = run_deck(_deck("heap"), out / rotation, {"rotation": rotation}, nprocs)
+        variables = {"rotation": rotation, **({"seed": seed} if seed is not None else {})}
+        run = run_deck(_deck("heap"), out / rotation, variables, nprocs)
         final = read_last(run.out / "final.dump")
         angles[rotation] = heap_angle(final["x"], final["y"], final["radius"])["mean"]
     return angles

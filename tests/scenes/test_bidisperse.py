@@ -9,6 +9,7 @@ import pytest
 from postprocess.io.dump import Trajectory, iter_frames, read_last
 from postprocess.runout import Runout
 from workflows.deck_runner import run_deck
+from workflows.reference import load
 
 DECK = "decks/bidisperse.in"
 TAN30 = math.tan(math.radians(30))
@@ -37,7 +38,10 @@ def test_tiny_bidisperse_runs_and_flows(out, nprocs):
     assert bed_gap(initial).min() > -0.1 and bed_gap(final).min() > -0.1
     assert np.sum(bed_gap(initial) < 0.05) > 5
     runout = Runout(flow_axis="x", vertical_axis="y").run([initial, final]).results
-    assert runout.L_cm > 50 and 0 < runout.mu_global < 1
+    # the reference (tests/reference/bidisperse.yaml, seed 1, serial); 2 ranks sum in another
+    # order and the flow then differs like another seed's: within the seeds' scatter
+    mu = load("bidisperse")["quantities"]["mu_global"]
+    assert runout.L_cm > 50 and abs(runout.mu_global - mu["reference"]) <= mu["tolerance"]
     frames = list(iter_frames(out / "dump.flow"))
     assert len(frames) == 12 and frames[-1].time == pytest.approx(55, abs=0.05)   # every t* = 5
     energy = np.loadtxt(out / "energy.txt")

@@ -209,7 +209,14 @@ def test_four_point_bidisperse_sweep_indexes_mu_and_gini(tmp_path):
     assert main([str(spec), "--out", str(out), "--jobs", "2"]) == 0
     rows = index(out)
     assert [r["status"] for r in rows] == ["ok"] * 4
-    assert all(0 < float(r["mu_global"]) < 1 and float(r["L_cm"]) > 50 for r in rows)
+    # the index holds what the analyses give on each run's own files
+    from postprocess.io.dump import read_last
+    from postprocess.runout import Runout
+    for r in rows:
+        run = out / "runs" / r["key"]
+        direct = Runout(vertical_axis="y").run([read_last(run / "dump.initial"), read_last(run / "dump.final")])
+        assert float(r["mu_global"]) == pytest.approx(direct.results.mu_global, rel=1e-12)
+        assert float(r["L_cm"]) == pytest.approx(direct.results.L_cm, rel=1e-12) and float(r["L_cm"]) > 50
     mixed = [r for r in rows if float(r["vs"]) == 0.5]
     assert len(mixed) == 2 and all(-1 < float(r["gini_small"]) < 1 for r in mixed)
     assert (out / "mu.png").exists()
@@ -220,7 +227,10 @@ def test_four_point_bidisperse_sweep_indexes_mu_and_gini(tmp_path):
     again = index(out)
     assert [r["mu_global"] for r in again] == [r["mu_global"] for r in rows]
     for r in again:
-        assert 0 < float(r["mu_body"]) < 1 and int(r["runaway_count"]) >= 0
+        run = out / "runs" / r["key"]
+        direct = Runout(vertical_axis="y").run([read_last(run / "dump.initial"), read_last(run / "dump.final")])
+        assert float(r["mu_body"]) == pytest.approx(direct.results.mu_body, rel=1e-12)
+        assert int(r["runaway_count"]) == direct.results.runaway_count
         starts = (out / "runs" / r["key"] / "attempts.log").read_text().count(" start")
         assert starts == 1, r["key"]
 

@@ -1,0 +1,35 @@
+"""Scene physics against reference values with tolerances from seed scatter (tests/reference/*.yaml).
+
+Each file was made by ``python -m workflows.reference make SCENE`` from at
+least three seeds; here the deck runs at the file's test seed and every
+quantity must lie within its tolerance (twice the seeds' standard
+deviation) of the reference. A deliberate change of physics regenerates the
+file, and its commit says why.
+"""
+
+import pytest
+
+from workflows.reference import REFERENCE_DIR, SCENES, compare, load, measure
+
+SCENE_FILES = sorted(p.stem for p in REFERENCE_DIR.glob("*.yaml"))
+
+
+def test_every_scene_has_a_reference():
+    assert SCENE_FILES == sorted(SCENES)
+
+
+@pytest.mark.parametrize("scene", SCENE_FILES)
+def test_scene_quantities_match_their_reference(scene, tmp_path):
+    reference = load(scene)
+    assert len(reference["seeds_measured"]) >= 3
+    measured = measure(scene, reference["seed"], tmp_path)
+    faults = compare(reference, measured)
+    assert not faults, f"{scene}: " + "; ".join(faults)
+
+
+def test_compare_names_the_quantity_outside_its_tolerance():
+    reference = {"quantities": {"mu": {"reference": 0.40, "tolerance": 0.02, "scatter": 0.01}}}
+    assert compare(reference, {"mu": 0.41}) == []
+    assert compare(reference, {"mu": 0.45}) == [
+        "mu = 0.45, reference 0.4 +- 0.02 (2 x seed scatter 0.01): off by +0.05"]
+    assert compare(reference, {}) == ["mu: not measured"]
