@@ -10,7 +10,7 @@ FASTPARSE := postprocess/io/_native/libgafastparse.so
 
 SWEEP   ?= workflows/sweeps/bidisperse_coarse.toml
 
-.PHONY: setup plugins test demo validate bench bench-scenes sweep study000 clean
+.PHONY: setup plugins test demo validate bench bench-scenes sweep study000 scorecard clean
 
 setup: $(STAMP) plugins
 
@@ -62,6 +62,10 @@ study000: setup
 	$(VPY) -m workflows.sweep workflows/sweeps/fronts_triangle_paper.toml --jobs $(NP)
 	$(VPY) -m workflows.sweep workflows/sweeps/fronts_linear_paper.toml --jobs $(NP)
 	$(VPY) -m workflows.fronts_report
+
+# every published claim beside the committed products under results/ (out/scorecard.md, .json)
+scorecard: setup
+	$(VPY) -m workflows.scorecard
 
 clean:
 	$(MAKE) -C lammps_plugins clean

@@ -19,7 +19,8 @@ renamed, as in the ``row`` workflow tool:
 A failed deck run leaves ``failed.json`` (stage ``run``, the log tail) and
 does not stop the others. ``OUT/index.csv`` is rebuilt after every sweep:
 one row per state point with its variables, the analyses' scalars,
-``wall_s`` and ``status``. The runs read their decks from a copy of
+``wall_s`` and ``status``; a spec's ``results`` folder (under results/)
+receives a copy, the committed product the scorecard reads. The runs read their decks from a copy of
 ``decks/`` taken when the sweep starts (``OUT/deck_snapshot``): LAMMPS reads
 a deck while it runs, so an edit in the working tree would otherwise reach
 the runs in flight. ``--reanalyse`` runs the analyses again on every run
@@ -37,7 +38,7 @@ import time
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
 
-from postprocess.io.output import write_csv, write_json
+from postprocess.io.output import write_atomic, write_csv, write_json
 from postprocess.registry import ANALYSES
 from workflows.deck_runner import PROJECT_ROOT, DeckError, run_deck
 from workflows.sweep_spec import AnalysisSpec, Spec, SpecError, load_spec
@@ -213,6 +214,9 @@ def run_sweep(spec: Spec, out: Path, jobs: int = 1, progress: bool = True,
                           disable=not (progress and sys.stderr.isatty())):
                 pass
     rows = write_index(spec, out)
+    if spec.results is not None:    # the small committed product behind the scorecard
+        spec.results.mkdir(parents=True, exist_ok=True)
+        write_atomic(spec.results / "index.csv", (out / "index.csv").read_bytes())
     make_plots(spec, rows, out)
     return rows
 

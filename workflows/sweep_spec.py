@@ -23,7 +23,7 @@ from postprocess.registry import ANALYSES
 from workflows.deck_runner import PROJECT_ROOT
 
 SPEC_KEYS = {"name", "deck", "preset", "fixed", "grid", "points", "repeats", "seed_variable",
-             "analyses", "plots"}
+             "analyses", "plots", "results"}
 ANALYSIS_KEYS = {"name", "files", "params", "keys"}
 PLOT_KEYS = {"x", "y", "group", "file"}
 _VARIABLE = re.compile(r"^\s*variable\s+(\S+)\s+(index|string|equal|loop|getenv)\b", re.M)
@@ -66,6 +66,7 @@ class Spec:
     swept: list[str]
     analyses: list[AnalysisSpec] = field(default_factory=list)
     plots: list[dict] = field(default_factory=list)
+    results: Path | None = None    # where the index is committed (results/<study>/<spec>), for the scorecard
 
     def key(self, point: dict) -> str:
         blob = json.dumps({"deck": str(self.deck.relative_to(PROJECT_ROOT)), "preset": self.preset,
@@ -157,5 +158,9 @@ def load_spec(path: str | Path) -> Spec:
         _unknown(f"{path}: [[plots]]", plot, PLOT_KEYS)
         if "x" not in plot or "y" not in plot:
             raise SpecError(f"{path}: [[plots]] needs 'x' and 'y'")
+    results = data.get("results")
+    if results is not None and not str(results).startswith("results/"):
+        raise SpecError(f"{path}: results must be a folder under results/, got '{results}'")
     return Spec(path=path, name=data.get("name") or path.stem, deck=deck, preset=preset,
-                points=expanded, swept=swept, analyses=analyses, plots=plots)
+                points=expanded, swept=swept, analyses=analyses, plots=plots,
+                results=PROJECT_ROOT / results if results else None)

@@ -155,7 +155,7 @@ def test_a_failed_analysis_keeps_its_run_and_is_redone_without_the_deck(tmp_path
     ("[grid]\ne = [0.5]\n[[points]]\ne = 0.3\n", "give exactly one of [grid] or [[points]]"),
     ("[grid]\ne = [0.5]\n[[analyses]]\nname = \"fourier\"\nkeys = [\"x\"]\n", "unknown analysis 'fourier'"),
     ("repeat = 3\n[grid]\ne = [0.5]\n", "unknown key 'repeat' (allowed: analyses, deck, fixed, grid, "
-     "name, plots, points, preset, repeats, seed_variable)"),
+     "name, plots, points, preset, repeats, results, seed_variable)"),
     ("[grid]\ne = [0.5]\n[[analyses]]\nname = \"runout\"\nkey = [\"mu_global\"]\n",
      "analysis 'runout': unknown key 'key' (allowed: files, keys, name, params)"),
     ("[grid]\ne = [0.5]\n[[analyses]]\nname = \"runout\"\nparams = { nonsense = 1 }\nkeys = [\"mu_global\"]\n",
@@ -167,6 +167,7 @@ def test_a_failed_analysis_keeps_its_run_and_is_redone_without_the_deck(tmp_path
     ("[grid]\ne = [0.5]\n[[analyses]]\nname = \"impact\"\nkeys = [\"peak_normal\"]\n",
      "analysis 'impact': Impact: parameter 'normal' is required"),
     ("[grid]\ne = [0.5]\n[[plots]]\nx = \"e\"\n", "[[plots]] needs 'x' and 'y'"),
+    ("results = \"/tmp/elsewhere\"\n[grid]\ne = [0.5]\n", "results must be a folder under results/, got '/tmp/elsewhere'"),
 ])
 def test_bad_spec_exits_2_before_any_run(tmp_path, capsys, body, message):
     out = tmp_path / "out"

@@ -1,0 +1,52 @@
+"""workflows.scorecard: verdicts from products, 'not run' with its command, nothing typed in."""
+
+import json
+
+from workflows.scorecard import AGREES, DIFFERS, NOT_RUN, TREND, evaluate, load_claims, markdown
+from workflows.deck_runner import PROJECT_ROOT
+
+
+def claim(**fields):
+    base = {"id": "x", "study": "003", "quantity": "mu", "published": 0.36, "citation": "Table 2",
+            "command": "make sweep SWEEP=s.toml", "rule": "within_scatter", "key": "mu_global",
+            "select": {"vs": 0.05, "init": "mixed"}, "source": "results/s/index.csv"}
+    return {**base, **fields}
+
+
+def write_index(root, rows):
+    path = root / "results" / "s" / "index.csv"
+    path.parent.mkdir(parents=True)
+    path.write_text("key,vs,init,mu_global,status\n" + "".join(f"k{i},{vs},{init},{mu},ok\n"
+                                                              for i, (vs, init, mu) in enumerate(rows)))
+
+
+def test_within_scatter_agrees_and_differs_by_twice_the_seeds_deviation(tmp_path):
+    write_index(tmp_path, [(0.05, "mixed", 0.35), (0.05, "mixed", 0.37), (0.05, "mixed", 0.36),
+                           (0.2, "mixed", 0.9)])
+    row = evaluate(claim(), tmp_path)
+    assert row["verdict"] == AGREES and row["measured"] == 0.36 and row["preset"] == "3 seeds"
+    assert row["scatter"] == 0.01
+    assert evaluate(claim(published=0.39), tmp_path)["verdict"] == DIFFERS    # 3 deviations away
+
+
+def test_a_missing_product_is_not_run_with_its_command(tmp_path):
+    row = evaluate(claim(), tmp_path)
+    assert row["verdict"] == NOT_RUN and row["measured"] is None
+    assert "not run (`make sweep SWEEP=s.toml`)" in markdown([row])
+
+
+def test_statement_rules_read_the_summary(tmp_path):
+    (tmp_path / "results").mkdir()
+    summary = {"linear": {"head_width_fit": {"full": {"slope": 0.001, "r2": 0.6, "heads": 40}}}}
+    (tmp_path / "results" / "summary.json").write_text(json.dumps(summary))
+    row = evaluate(claim(rule="head_width", source="results/summary.json"), tmp_path)
+    assert row["verdict"] == TREND
+    summary["linear"]["head_width_fit"]["full"]["r2"] = 0.85
+    (tmp_path / "results" / "summary.json").write_text(json.dumps(summary))
+    assert evaluate(claim(rule="head_width", source="results/summary.json"), tmp_path)["verdict"] == AGREES
+
+
+def test_the_shipped_claims_load_and_cite():
+    claims = load_claims(PROJECT_ROOT / "workflows" / "published.toml")
+    assert len({c["id"] for c in claims}) == len(claims) >= 14
+    assert all(c["citation"].startswith("study ") and c["command"] for c in claims)

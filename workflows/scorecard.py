@@ -1,0 +1,190 @@
+"""The scorecard: every published claim (workflows/published.toml) beside what we measured.
+
+    python -m workflows.scorecard [--out out]        # what `make scorecard` runs
+
+Reads only committed products under results/ (sweep indexes, analysis
+summaries) and never types a number in. Each row: study | quantity |
+published value with its citation | measured | preset and seeds | scatter |
+verdict, one of "agrees within scatter", "trend only", "differs" or "not
+run"; a missing product makes its row "not run" with the command that makes
+it. Writes ``OUT/scorecard.md`` and ``OUT/scorecard.json`` atomically.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import statistics
+import sys
+import tomllib
+from pathlib import Path
+
+from postprocess.io.output import write_atomic, write_json
+from workflows.deck_runner import PROJECT_ROOT
+
+AGREES, TREND, DIFFERS, NOT_RUN = "agrees within scatter", "trend only", "differs", "not run"
+MONO = ("small", "medium", "large")
+
+
+def _row(measured, preset, scatter, verdict):
+    return {"measured": measured, "preset": preset, "scatter": scatter, "verdict": verdict}
+
+
+def within_scatter(claim: dict, path: Path) -> dict:
+    """Mean over the matching rows (the seeds) against the published value: agrees when the
+    difference is at most twice the seeds' standard deviation."""
+    with open(path) as fh:
+        rows = [r for r in csv.DictReader(fh) if r.get("status") == "ok"
+                and all(_same(r.get(k), v) for k, v in claim.get("select", {}).items())]
+    values = [float(r[claim["key"]]) for r in rows if r.get(claim["key"]) not in ("", None)]
+    if not values:
+        return _row(None, None, None, NOT_RUN)
+    mean = statistics.fmean(values)
+    scatter = statistics.stdev(values) if len(values) > 1 else None
+    verdict = AGREES if scatter is not None and abs(mean - claim["published"]) <= 2 * scatter else DIFFERS
+    return _row(round(mean, 4), f"{len(values)} seeds", round(scatter, 4) if scatter else None, verdict)
+
+
+def _same(text, value) -> bool:
+    try:
+        return float(text) == float(value)
+    except (TypeError, ValueError):
+        return str(text) == str(value)
+
+
+def single_head(c: dict) -> dict:
+    """Agrees when every monodisperse circular run forms exactly one head."""
+    heads = {s: c[s]["head_count"] for s in MONO if s in c}
+    return _row(heads, "paper, 1 seed", None, AGREES if heads and set(heads.values()) == {1} else DIFFERS)
+
+
+def vortex_pair(c: dict) -> dict:
+    """Agrees when the two halves' circulations have opposite signs in every monodisperse run."""
+    pairs = {s: (round(c[s]["circulation_left"], 3), round(c[s]["circulation_right"], 3)) for s in MONO if s in c}
+    ok = pairs and all(left * right < 0 for left, right in pairs.values())
+    return _row(pairs, "paper, 1 seed", None, AGREES if ok else DIFFERS)
+
+
+def head_scaling(c: dict) -> dict:
+    """Over the three sizes: agrees when thickness/a against width/a is linear (R^2 >= 0.9)
+    with a positive slope, trend only for a positive slope with lower R^2, else differs."""
+    from postprocess.fits import linear_fit
+
+    sizes = [s for s in MONO if s in c and c[s]["head_width_over_a"] is not None]
+    fit = linear_fit([c[s]["head_width_over_a"] for s in sizes], [c[s]["head_thickness_over_a"] for s in sizes])
+    shown = {s: (round(c[s]["head_width_over_a"], 1), round(c[s]["head_thickness_over_a"], 1)) for s in sizes}
+    if fit["slope"] is None:
+        return _row(shown, "paper, 1 seed", None, NOT_RUN)
+    verdict = AGREES if fit["slope"] > 0 and fit["r2"] >= 0.9 else TREND if fit["slope"] > 0 else DIFFERS
+    return _row({"width/a, thickness/a": shown, "slope": round(fit["slope"], 3), "r2": round(fit["r2"], 2)},
+                "paper, 1 seed", None, verdict)
+
+
+def rear_push(c: dict) -> dict:
+    """Agrees when the rear's relative speed rises (is pushed forward more) with the radius."""
+    lags = [c[s]["rear_lag"] for s in MONO if s in c]
+    rising = all(b > a for a, b in zip(lags, lags[1:]))
+    return _row({s: round(c[s]["rear_lag"], 3) for s in MONO if s in c}, "paper, 1 seed", None,
+                AGREES if rising else DIFFERS)
+
+
+def drag_instability(lin: dict) -> dict:
+    """Agrees when, for every monodisperse size, the full interaction's front grows (rate > 0 in
+    every seed) and the free-draining control's rate is under a tenth of it."""
+    by = lin["by_size"]
+    ok, shown = True, {}
+    for s in MONO:
+        full, free = by.get(f"{s}_full"), by.get(f"{s}_self")
+        if not full or not free:
+            return _row(None, None, None, NOT_RUN)
+        rate, control = full["mean_growth_rate_per_tau"], free["mean_growth_rate_per_tau"]
+        ok &= all(r is not None and r > 0 for r in full["growth_rate_per_tau"]) and abs(control) < 0.1 * rate
+        shown[s] = (round(rate, 3), float(f"{control:.2g}"))
+    seeds = len(by[f"{MONO[0]}_full"]["growth_rate_per_tau"])
+    return _row({"growth rate x tau (full, control)": shown}, f"paper, {seeds} seeds", None,
+                AGREES if ok else DIFFERS)
+
+
+def head_width(lin: dict) -> dict:
+    """Agrees for a positive slope with R^2 >= 0.8, trend only for a positive slope below it."""
+    fit = lin["head_width_fit"]["full"]
+    if fit["slope"] is None:
+        return _row(None, None, None, NOT_RUN)
+    verdict = AGREES if fit["slope"] > 0 and fit["r2"] >= 0.8 else TREND if fit["slope"] > 0 else DIFFERS
+    return _row({"slope m/particle": float(f"{fit['slope']:.3g}"), "r2": round(fit["r2"], 2),
+                 "heads": fit["heads"]}, "paper, 2 seeds x 4 sizes", None, verdict)
+
+
+def head_tail(t: dict) -> dict:
+    """Agrees when the head is at least 1.5 x the tail's thickness for every size."""
+    ratios = {s: round(v["head_to_tail"], 2) for s, v in t.items() if v["head_to_tail"] is not None}
+    return _row(ratios, "paper, 1 seed", None, AGREES if ratios and min(ratios.values()) >= 1.5 else DIFFERS)
+
+
+def speed_peak(t: dict) -> dict:
+    """Agrees when the along-slope speed peaks inside, at least 5 % above the front's, for every size."""
+    ratios = {s: v.get("peak_over_front") for s, v in t.items()}
+    ok = ratios and all(r is not None and r >= 1.05 for r in ratios.values())
+    return _row({s: round(r, 3) if r is not None else None for s, r in ratios.items()}, "paper, 1 seed", None,
+                AGREES if ok else DIFFERS)
+
+
+SUMMARY_RULES = {"single_head": ("circular", single_head), "vortex_pair": ("circular", vortex_pair),
+                 "head_scaling": ("circular", head_scaling), "rear_push": ("circular", rear_push),
+                 "drag_instability": ("linear", drag_instability), "head_width": ("linear", head_width),
+                 "head_tail": ("triangle", head_tail), "speed_peak": ("triangle", speed_peak)}
+
+
+def evaluate(claim: dict, root: Path = PROJECT_ROOT) -> dict:
+    path = root / claim["source"]
+    base = {k: claim[k] for k in ("id", "study", "quantity", "published", "citation", "command")}
+    if not path.exists():
+        return {**base, **_row(None, None, None, NOT_RUN)}
+    if claim["rule"] == "within_scatter":
+        return {**base, **within_scatter(claim, path)}
+    part, rule = SUMMARY_RULES[claim["rule"]]
+    summary = json.loads(path.read_text())
+    if part not in summary:
+        return {**base, **_row(None, None, None, NOT_RUN)}
+    return {**base, **rule(summary[part])}
+
+
+def load_claims(path: Path) -> list[dict]:
+    claims = tomllib.loads(path.read_text())["claim"]
+    for claim in claims:
+        if claim["rule"] != "within_scatter" and claim["rule"] not in SUMMARY_RULES:
+            raise ValueError(f"{path}: claim {claim['id']}: unknown rule '{claim['rule']}'")
+    return claims
+
+
+def markdown(rows: list[dict]) -> str:
+    lines = ["# Scorecard", "", "Built by `make scorecard` (workflows/scorecard.py) from the committed products "
+             "under `results/`; published values and citations from `workflows/published.toml`.", "",
+             "| study | quantity | published | measured | preset and seeds | scatter | verdict |",
+             "|---|---|---|---|---|---|---|"]
+    for r in rows:
+        measured = "-" if r["measured"] is None else json.dumps(r["measured"]).replace("|", "/")
+        verdict = r["verdict"] if r["verdict"] != NOT_RUN else f"not run (`{r['command']}`)"
+        lines.append(f"| {r['study']} | {r['quantity']} | {r['published']} ({r['citation']}) | {measured} | "
+                     f"{r['preset'] or '-'} | {r['scatter'] if r['scatter'] is not None else '-'} | {verdict} |")
+    counts = {v: sum(r["verdict"] == v for r in rows) for v in (AGREES, TREND, DIFFERS, NOT_RUN)}
+    lines += ["", ", ".join(f"{n} {v}" for v, n in counts.items())]
+    return "\n".join(lines) + "\n"
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m workflows.scorecard", description=__doc__.splitlines()[0])
+    parser.add_argument("--out", type=Path, default=PROJECT_ROOT / "out")
+    parser.add_argument("--claims", type=Path, default=PROJECT_ROOT / "workflows" / "published.toml")
+    args = parser.parse_args(argv)
+    rows = [evaluate(c) for c in load_claims(args.claims)]
+    args.out.mkdir(parents=True, exist_ok=True)
+    write_atomic(args.out / "scorecard.md", markdown(rows).encode())
+    write_json(args.out / "scorecard.json", {"rows": rows})
+    print(markdown(rows))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
