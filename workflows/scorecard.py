@@ -43,7 +43,8 @@ def within_scatter(claim: dict, path: Path) -> dict:
     mean = statistics.fmean(values)
     scatter = statistics.stdev(values) if len(values) > 1 else None
     verdict = AGREES if scatter is not None and abs(mean - claim["published"]) <= 2 * scatter else DIFFERS
-    return _row(round(mean, 4), f"{len(values)} seeds", round(scatter, 4) if scatter else None, verdict)
+    preset = f"{claim['preset']}, " if claim.get("preset") else ""
+    return _row(round(mean, 4), f"{preset}{len(values)} seeds", round(scatter, 4) if scatter else None, verdict)
 
 
 def _same(text, value) -> bool:
