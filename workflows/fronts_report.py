@@ -31,6 +31,10 @@ from workflows.sweep_spec import load_spec
 
 SPECS = {"circular": "fronts_circular_paper", "linear": "fronts_linear_paper",
          "triangle": "fronts_triangle_paper"}
+# beyond the study: the linear starter at ten times the study's N, on the tree; made by
+#   lmp -in decks/fronts.in -var model 1 -var starter linear -var size medium -var n 20000
+#       -var t_end 30 -var method tree -var theta_tree 0.5 -var out out/fronts20k
+BEYOND = "fronts20k"
 BEGIN, END = "<!-- study 000: begin (workflows/fronts_report.py) -->", "<!-- study 000: end -->"
 TRIM = ("velocity_field", "positions", "front", "thickness", "speed")
 
@@ -213,6 +217,15 @@ def markdown(summary: dict) -> str:
                 lines.append(f"| {size} | {_fmt(t[size]['head_to_tail'])} | "
                              f"{_fmt(t[size]['speed_peak_behind_front'])} | {_fmt(t[size].get('peak_over_front'))} |")
         lines.append("")
+    beyond = summary.get("beyond")
+    if beyond:
+        fit = beyond["head_fit"]
+        lines += [f"**Beyond the study**: the linear starter with {beyond['natoms']} particles (medium, tree "
+                  f"0.5, 30 tau, {_fmt(beyond['wall_s'])} s here): {beyond['heads']} heads, wavelength / a "
+                  f"{_fmt(beyond['wavelength_over_a'])}, growth rate x tau {_fmt(beyond['growth_rate_per_tau'])}; "
+                  f"head width against particles per head: slope {_fmt(fit['slope'])} m per particle, "
+                  f"R^2 = {_fmt(fit['r2'])} over {fit['points']} heads "
+                  "(`results/000_fronts/beyond/linear_medium_n20000.json`).", ""]
     if summary.get("bench"):
         lines += ["**Speed against error** (`results/000_fronts/bench_fronts_error.txt`, from "
                   "`python bench/bench_fronts_error.py`): the defaults stay at direct with dt x 0.1. "
@@ -262,6 +275,19 @@ def main(argv=None) -> int:
             summary[kind] = summarisers[kind](products)
             drawn += draw(kind, runs, args.results / "figures", summary)
         print(f"{spec_name}: {len(products)} runs analysed")
+    beyond = args.out.parent / BEYOND
+    if (beyond / "run.json").exists():
+        spec = load_spec(PROJECT_ROOT / "workflows" / "sweeps" / f"{SPECS['linear']}.toml")
+        record = json.loads((beyond / "run.json").read_text())
+        analysis, _ = analyse(spec, beyond)
+        point = {"starter": "linear", "size": "medium", "hi": "full", "n": 20000, "method": "tree 0.5"}
+        p = product(analysis, record, point)
+        (args.results / "beyond").mkdir(parents=True, exist_ok=True)
+        write_json(args.results / "beyond" / "linear_medium_n20000.json", p, sort_keys=True)
+        summary["beyond"] = {"heads": p["head_count"], "head_fit": p["head_fit"], "natoms": p["natoms"],
+                             "growth_rate_per_tau": p["growth_rate"] * p["tau"] if p["growth_rate"] else None,
+                             "wavelength_over_a": p["wavelength"] / p["mean_radius"] if p["wavelength"] else None,
+                             "wall_s": record.get("wall_s")}
     if not summary:
         print("fronts_report: no finished runs under", args.out, file=sys.stderr)
         return 1
