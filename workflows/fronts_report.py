@@ -76,7 +76,7 @@ def analyse(spec, run_dir: Path):
 def product(analysis, record: dict, point: dict) -> dict:
     r = analysis.results
     out = {k: v for k, v in r.items() if k not in TRIM}
-    out.update(variables=point, natoms=record["variables"].get("created"),
+    out.update(variables=point, natoms=int(number(record, "created")),
                git_revision=record.get("git_revision"), deck=record.get("deck"),
                tau=number(record, "tau"), u0=number(record, "u0"))
     return out
