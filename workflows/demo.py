@@ -35,6 +35,7 @@ from postprocess.io.output import write_json
 from postprocess.plots import deposit_plan, force_time
 from postprocess.runout import Runout
 from workflows.deck_runner import DeckError, run_deck
+from workflows.runinfo import recorded_number
 
 DECK = "decks/chute.in"
 # the bed geometry of decks/include/chute_bed.in (study 001, section 3.2)
@@ -57,11 +58,8 @@ def dam_normal(angle_deg: float) -> tuple[float, float, float]:
 def dam_footprint(record: dict) -> tuple:
     """The dam's footprint in plan (decks/include/bed_block.in): its upstream face
     at block_x, block_len along the bed (inclined by its rotation), block_wid across."""
-    def number(name):    # "formula value"; a rotation variable's value reads "(undefined)" after the run
-        return float(str(record["variables"][name]).split()[0])
-
-    x0, length, phi = number("block_x"), number("block_len"), number("phi_dam_region")
-    y, width = number("block_y"), number("block_wid")
+    x0, length, phi = (recorded_number(record, n) for n in ("block_x", "block_len", "phi_dam_region"))
+    y, width = recorded_number(record, "block_y"), recorded_number(record, "block_wid")
     return ("dam", x0, x0 + length * math.cos(phi), y - width / 2, y + width / 2)
 
 
@@ -83,9 +81,7 @@ def variable_value(record: dict, name: str) -> str:
 
 def summarise(run_dir: Path, out: Path) -> dict:
     record = json.loads((run_dir / "run.json").read_text())
-    angle = float(variable_value(record, "angle"))
-    density = float(variable_value(record, "cs_density"))
-    dt = float(variable_value(record, "dt"))
+    angle, density, dt = (recorded_number(record, n) for n in ("angle", "cs_density", "dt"))
 
     impact = Impact(normal=dam_normal(angle)).run([read_force_file(run_dir / "forces.txt")])
     dam = impact.results.obstacles["forces"]

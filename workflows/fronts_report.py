@@ -27,6 +27,7 @@ from postprocess.io.dump import Trajectory
 from postprocess.io.output import write_json
 from postprocess.registry import ANALYSES
 from workflows.deck_runner import PROJECT_ROOT
+from workflows.runinfo import recorded_number
 from workflows.sweep_spec import load_spec
 
 SPECS = {"circular": "fronts_circular_paper", "linear": "fronts_linear_paper",
@@ -37,11 +38,6 @@ SPECS = {"circular": "fronts_circular_paper", "linear": "fronts_linear_paper",
 BEYOND = "fronts20k"
 BEGIN, END = "<!-- study 000: begin (workflows/fronts_report.py) -->", "<!-- study 000: end -->"
 TRIM = ("velocity_field", "positions", "front", "thickness", "speed")
-
-
-def number(record: dict, name: str) -> float:
-    """A deck variable's value from run.json ("formula value" for equal-style ones)."""
-    return float(str(record["variables"][name]).split()[-1])
 
 
 def finished_runs(spec_name: str, out_root: Path):
@@ -60,25 +56,21 @@ def label(point: dict) -> str:
 
 def analyse(spec, run_dir: Path):
     (a,) = spec.analyses
-    analysis = ANALYSES[a.name](**a.params)
-    trajectory = Trajectory([run_dir / a.files])
-    frames = []
+    return ANALYSES[a.name](**a.params).run(Trajectory([run_dir / a.files]))
 
-    def keep_frames():    # the first, middle and last frames, for the figures
-        for frame in trajectory:
-            frames.append(frame)
-            yield frame
 
-    analysis.run(keep_frames())
-    return analysis, frames
+def frames_at(run_dir: Path, fractions) -> list:
+    """The frames at these fractions of a run's dump (1.0: the last), read again for a figure."""
+    frames = list(Trajectory([run_dir / "dump.fronts"]))
+    return [frames[min(int(f * len(frames)), len(frames) - 1)] for f in fractions]
 
 
 def product(analysis, record: dict, point: dict) -> dict:
     r = analysis.results
     out = {k: v for k, v in r.items() if k not in TRIM}
-    out.update(variables=point, natoms=int(number(record, "created")),
+    out.update(variables=point, natoms=int(recorded_number(record, "created")),
                git_revision=record.get("git_revision"), deck=record.get("deck"),
-               tau=number(record, "tau"), u0=number(record, "u0"))
+               tau=recorded_number(record, "tau"), u0=recorded_number(record, "u0"))
     return out
 
 
@@ -147,9 +139,9 @@ def draw(kind: str, runs: dict, figures: Path, summary: dict) -> list[Path]:
                                   "circular starter, medium, last frame, frame of the centroid")
         drawn.append(path)
     if kind == "linear" and "linear_medium_full_seed1" in runs:
-        analysis, frames = runs["linear_medium_full_seed1"]
+        analysis, run_dir = runs["linear_medium_full_seed1"]
         snapshots = []
-        for frame in (frames[len(frames) // 3], frames[2 * len(frames) // 3], frames[-1]):
+        for frame in frames_at(run_dir, (1 / 3, 2 / 3, 1.0)):
             one = type(analysis)(**analysis._params).run([frame]).results
             snapshots.append((f"t = {frame.time / summary['tau']:.0f} tau", one["positions"], one["front"],
                               one["heads"]))
@@ -162,9 +154,9 @@ def draw(kind: str, runs: dict, figures: Path, summary: dict) -> list[Path]:
                              summary["linear"]["head_width_fit"]["full"], path, "m")
         drawn.append(path)
     if kind == "triangle" and "triangle_medium_full" in runs:
-        analysis, frames = runs["triangle_medium_full"]
+        analysis, run_dir = runs["triangle_medium_full"]
         path = figures / "triangle_medium_head_tail.png"
-        plots.head_tail_plot(frames[-1], analysis.results, path, "m", "m/s")
+        plots.head_tail_plot(frames_at(run_dir, (1.0,))[0], analysis.results, path, "m", "m/s")
         drawn.append(path)
     return drawn
 
@@ -259,10 +251,10 @@ def main(argv=None) -> int:
         products, runs = {}, {}
         for spec, point, run_dir in finished_runs(spec_name, args.out):
             record = json.loads((run_dir / "run.json").read_text())
-            analysis, frames = analyse(spec, run_dir)
+            analysis = analyse(spec, run_dir)
             name = label(point)
             products[name] = product(analysis, record, point)
-            runs[name] = (analysis, frames)
+            runs[name] = (analysis, run_dir)
             summary.setdefault("tau", products[name]["tau"])
             folder = args.results / spec_name
             folder.mkdir(parents=True, exist_ok=True)
@@ -279,7 +271,7 @@ def main(argv=None) -> int:
     if (beyond / "run.json").exists():
         spec = load_spec(PROJECT_ROOT / "workflows" / "sweeps" / f"{SPECS['linear']}.toml")
         record = json.loads((beyond / "run.json").read_text())
-        analysis, _ = analyse(spec, beyond)
+        analysis = analyse(spec, beyond)
         point = {"starter": "linear", "size": "medium", "hi": "full", "n": 20000, "method": "tree 0.5"}
         p = product(analysis, record, point)
         (args.results / "beyond").mkdir(parents=True, exist_ok=True)

@@ -35,6 +35,17 @@ def parse_variables(text: str) -> dict[str, str]:
     return found
 
 
+def recorded_number(record: dict, name: str) -> float:
+    """A deck variable's number from a run.json record: its value (the last word of an
+    equal-style "formula value"), or the formula where the value reads "(undefined)" after
+    the run (a region's rotation variable)."""
+    words = str(record["variables"][name]).split()
+    try:
+        return float(words[-1])
+    except ValueError:
+        return float(words[0])
+
+
 def main(argv: list[str]) -> int:
     if len(argv) != 4:
         print("usage: python -m workflows.runinfo OUTDIR SCENE NPROCS WALL_S", file=sys.stderr)
