@@ -203,3 +203,42 @@ def head_tail_plot(frame, profiles: dict, path, length_unit: str | None = None,
     axes[2].set_xlabel(unit_label("along the slope x", length_unit))
     save_figure(fig, path)
     plt.close(fig)
+
+
+def drum_avalanches_plot(results: dict, path, log=None) -> None:
+    """Study 002's figures from one run: Fig. 3 (surface angle), Figs. 8-10 (avalanches), 4-6 (bulk)."""
+    series = results["series"]
+    t = np.array([f["time"] for f in series])
+    raw = np.array([np.nan if f["surface_angle"] is None else f["surface_angle"] for f in series])
+    smooth = np.array([np.nan if f["surface_angle_smooth"] is None else f["surface_angle_smooth"]
+                       for f in series])
+    moving = [f for f in series if f["mobile"]]
+    h = np.array([f["com_height"] for f in moving])
+    panels = 7 if log is not None else 4
+    fig, axes = plt.subplots(2, 4, figsize=(16, 7))
+    ax = axes[0, 0]
+    ax.plot(t, raw, lw=0.5, color="0.6", label="raw")
+    ax.plot(t, smooth, lw=1.0, color="k", label="10-frame mean")
+    for e in results["avalanches"]:
+        ax.axvspan(e["start"], e["end"], color="#d62728", alpha=0.15 if e["counted"] else 0.05, lw=0)
+    ax.set(xlabel="t [s]", ylabel="surface angle [deg]", title="Fig. 3: surface angle")
+    ax.legend(fontsize=7)
+    for ax, key, label, title in ((axes[0, 1], "speed", "v [m/s]", "Fig. 8: avalanche speed"),
+                                  (axes[0, 2], "density", "density", "Fig. 9: avalanche density"),
+                                  (axes[0, 3], "n_over_nmax", "N / N_total", "Fig. 10: mobile share")):
+        values = np.array([np.nan if f[key] is None else f[key] for f in moving])
+        ax.scatter(h, values, s=2, color="k", alpha=0.3)
+        ax.set(xlabel="h [m]", ylabel=label, title=title)
+    if log is not None:
+        for ax, (xv, yv, xl, yl, title) in zip(axes[1, :3], (
+                (log.com_y, log.e_trans, "com y [m]", "E_trans [J/m]", "Fig. 4"),
+                (log.com_y, log.e_rot, "com y [m]", "E_rot [J/m]", "Fig. 5"),
+                (log.e_trans, log.e_rot, "E_trans [J/m]", "E_rot [J/m]", "Fig. 6"))):
+            ax.plot(xv, yv, lw=0.3, color="k")
+            ax.set(xlabel=xl, ylabel=yl, title=title + " (relative to the drum)")
+    for ax in axes.flat[panels:]:
+        if not ax.has_data():
+            ax.axis("off")
+    fig.tight_layout()
+    save_figure(fig, path)
+    plt.close(fig)

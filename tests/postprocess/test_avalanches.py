@@ -5,7 +5,8 @@ import math
 import numpy as np
 import pytest
 
-from postprocess.avalanches import Avalanches, alpha_shape, repose_and_stability, surface_angle
+from postprocess.avalanche_events import attach_angles, find_avalanches, moving_average
+from postprocess.avalanches import Avalanches, alpha_shape, surface_angle
 from postprocess.io.dump import Frame
 
 
@@ -45,12 +46,60 @@ def test_alpha_shape_area_of_a_filled_square():
     assert len(boundary) == 4 * 20
 
 
-def test_repose_and_marginal_stability_from_a_sawtooth():
-    # slow rise from 30 to 40 degrees, sudden avalanche back to 30, four cycles
-    series = np.concatenate([np.linspace(30, 40, 50)] * 4 + [[30.0]])
-    phi_r, phi_ms, _, _ = repose_and_stability(series)
-    assert phi_ms == pytest.approx(40.0)
-    assert phi_r == pytest.approx(30.0)
+def frame_of(x, y, vx, vy, r, step, time=None):
+    return Frame(timestep=step, box=np.zeros((3, 2)), time=time,
+                 columns={"x": x, "y": y, "vx": vx, "vy": vy, "radius": r})
+
+
+def test_a_known_avalanche_gives_its_start_end_count_and_angles():
+    # a pile at 35 deg at rest for 0.5 s, an avalanche of a known patch from
+    # t = 0.5 to 0.8 s, then the pile at rest at 25 deg (frames every 0.01 s)
+    steep, flat = drum_filling(35.0), drum_filling(25.0)
+    frames = []
+    for k in range(121):
+        t = 0.01 * k
+        x, y, r = steep if t < 0.65 else flat
+        moving = (x > 0.0) & (y > -0.05) if 0.5 <= t <= 0.8 else np.zeros(len(x), bool)
+        vx = np.where(moving, -0.2, 0.0)
+        frames.append(frame_of(x, y, vx, np.zeros(len(x)), r, k * 1000, t))
+    patch = int(((steep[0] > 0.0) & (steep[1] > -0.05)).sum())
+    res = Avalanches(drum_radius=0.2, rest_window=0.2).run(frames).results
+    assert len(res.avalanches) == 1
+    event = res.avalanches[0]
+    assert event["start"] == pytest.approx(0.5) and event["end"] == pytest.approx(0.8)
+    assert event["peak_mobile"] == patch
+    # the first avalanche has no earlier one whose rest it starts from: phi_R only,
+    # so nothing is counted for the angles
+    assert event["angle_before"] is None and event["angle_after"] == pytest.approx(25.0, abs=0.5)
+    assert res.n_avalanches == 1 and res.angle_of_repose is None and "no avalanche with a slope" in res.note
+
+
+def test_events_merge_across_short_gaps_and_drop_blips():
+    t = np.arange(0, 2.0, 0.01)
+    n = np.zeros(len(t), int)
+    n[(t >= 0.20) & (t <= 0.40)] = 30
+    n[(t >= 0.43) & (t <= 0.60)] = 50         # 0.03 s after: the same avalanche
+    n[(t >= 1.00) & (t <= 1.02)] = 40         # 0.02 s: a blip, left out
+    n[(t >= 1.50) & (t <= 1.70)] = 2          # under min_mobile
+    events = find_avalanches(t, n, min_mobile=5, merge_gap=0.05, min_duration=0.05)
+    assert [(round(e.start, 2), round(e.end, 2), e.peak_mobile) for e in events] == [(0.2, 0.6, 50)]
+
+
+def test_angles_around_events_use_the_slope_before_and_the_rest_after():
+    t = np.arange(0, 3.0, 0.01)
+    # rising 30 -> 40 before each avalanche, 28 at rest after
+    angle = np.where(t < 1.0, 30 + 10 * t, np.where(t < 1.2, 34.0, np.where(t < 2.0, 28 + 12 * (t - 1.2), 30.0)))
+    n = np.where(((t >= 1.0) & (t < 1.2)) | ((t >= 2.0) & (t < 2.2)), 20, 0)
+    events = attach_angles(find_avalanches(t, n, 5), t, angle, angle, rest_window=0.1)
+    assert len(events) == 2
+    assert events[0].angle_before is None and events[0].angle_after == pytest.approx(28.0 + 12 * 0.045, abs=1e-9)
+    assert events[1].angle_before == pytest.approx(28 + 12 * 0.79, abs=0.02)
+
+
+def test_moving_average_is_centred_and_skips_missing_frames():
+    v = np.array([0.0, 1.0, 2.0, np.nan, 4.0, 5.0])
+    assert moving_average(v, 1)[3] != moving_average(v, 1)[3]          # NaN stays NaN at width 1
+    assert moving_average(v, 3).tolist() == pytest.approx([0.5, 1.0, 1.5, 3.0, 4.5, 4.5])
 
 
 def test_mobile_set_is_relative_to_the_rotating_drum():
@@ -64,7 +113,8 @@ def test_mobile_set_is_relative_to_the_rotating_drum():
     res = Avalanches(omega=omega, drum_radius=0.2).run([f]).results
     row = res.series[0]
     assert row["mobile"] == int(patch.sum()) > 0
-    assert res.n_max == row["mobile"] and row["n_over_nmax"] == 1.0
+    # N / N_max of Fig. 10: over all the particles in the drum
+    assert res.n_total == len(x) and row["n_over_nmax"] == pytest.approx(patch.sum() / len(x))
     assert row["surface_angle"] == pytest.approx(25.0, abs=0.5)
     # a disc packing's alpha-shape density is below 1 and well above 0.5
     assert 0.5 < row["density"] < 1.0
@@ -75,6 +125,10 @@ def test_avalanches_refuse_bad_parameters():
         Avalanches(centre=(0, 0, 0))
     with pytest.raises(ValueError, match="vthresh must be >= 0"):
         Avalanches(vthresh=-1)
+    with pytest.raises(ValueError, match=r"min_mobile must be a share in \(0, 1\], got 2"):
+        Avalanches(min_mobile=2)
+    with pytest.raises(ValueError, match="give stages or from_time, not both"):
+        Avalanches(stages="stages.txt", from_time=3.0)
 
 
 def test_avalanches_cli(tmp_path):
@@ -95,5 +149,5 @@ def test_avalanches_cli(tmp_path):
                  "--csv", str(tmp_path / "a.csv")]) == 0
     res = json.loads(out.read_text())
     assert [f["mobile"] for f in res["series"]][0] == 0
-    assert res["series"][2]["n_over_nmax"] == 1.0
+    assert res["series"][2]["n_over_nmax"] == pytest.approx(np.mean(x > 0))
     assert res["series"][0]["surface_angle"] == pytest.approx(30.0, abs=0.5)

@@ -1,0 +1,59 @@
+"""The free surface of a drum filling (study 002, section 3.1 and Fig. 3).
+
+* Alpha shape: the Delaunay triangles whose circumradius is below alpha
+  (three mean radii, as in the study, after Edelsbrunner et al. 1983); its
+  boundary edges bound the shape.
+* Surface angle: the alpha-shape boundary particles farther than
+  ``wall_clearance`` (two mean diameters) from the drum wall form the free
+  surface; ordered along x, each consecutive pair gives a local slope angle
+  phi_i and phi = mean(phi_i) (the study's traverse through the centroids).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy.spatial import Delaunay, QhullError
+
+
+def alpha_shape(points: np.ndarray, alpha: float) -> tuple[float, np.ndarray]:
+    """(area, boundary vertex indices) of the alpha shape of 2-D points."""
+    if len(points) < 3:
+        return 0.0, np.arange(len(points))
+    try:
+        tri = Delaunay(points)
+    except QhullError:
+        return 0.0, np.arange(len(points))
+    a, b, c = (points[tri.simplices[:, k]] for k in range(3))
+    ab = np.linalg.norm(b - a, axis=1)
+    bc = np.linalg.norm(c - b, axis=1)
+    ca = np.linalg.norm(a - c, axis=1)
+    area = 0.5 * np.abs((b - a)[:, 0] * (c - a)[:, 1] - (b - a)[:, 1] * (c - a)[:, 0])
+    with np.errstate(divide="ignore", invalid="ignore"):
+        circumradius = ab * bc * ca / (4.0 * area)
+    keep = (area > 0) & (circumradius < alpha)
+    kept = tri.simplices[keep]
+    edges = np.sort(np.concatenate([kept[:, [0, 1]], kept[:, [1, 2]], kept[:, [2, 0]]]), axis=1)
+    unique, counts = np.unique(edges, axis=0, return_counts=True)
+    boundary = np.unique(unique[counts == 1])
+    return float(area[keep].sum()), boundary
+
+
+def surface_particles(x, y, radius, centre, drum_radius, alpha=None, wall_clearance=None) -> np.ndarray:
+    """Indices of the free-surface particles, ordered along x."""
+    points = np.column_stack([x, y])
+    rmean = float(np.mean(radius))
+    alpha = 3.0 * rmean if alpha is None else alpha
+    clearance = 4.0 * rmean if wall_clearance is None else wall_clearance
+    _, boundary = alpha_shape(points, alpha)
+    distance = np.hypot(x[boundary] - centre[0], y[boundary] - centre[1])
+    free = boundary[distance < drum_radius - clearance]
+    if free.size < 2:
+        raise ValueError("fewer than two free-surface particles: no surface angle")
+    return free[np.argsort(x[free])]
+
+
+def surface_angle(x, y, radius, centre, drum_radius, alpha=None, wall_clearance=None) -> float:
+    """Mean local slope angle [deg] of the free surface of a drum filling."""
+    free = surface_particles(x, y, radius, centre, drum_radius, alpha, wall_clearance)
+    dx, dy = np.diff(x[free]), np.diff(y[free])
+    return float(np.degrees(np.mean(np.arctan2(dy, dx))))
