@@ -10,7 +10,7 @@ FASTPARSE := postprocess/io/_native/libgafastparse.so
 
 SWEEP   ?= workflows/sweeps/bidisperse_coarse.toml
 
-.PHONY: setup plugins test demo validate bench bench-scenes sweep study000 scorecard clean
+.PHONY: setup plugins test demo validate bench bench-scenes sweep study000 study002 scorecard clean
 
 setup: $(STAMP) plugins
 
@@ -54,6 +54,7 @@ bench-scenes: setup
 	$(VPY) bench/bench_scene_error.py --np $(NP)
 	$(VPY) bench/bench_bidisperse_error.py --np $(NP)
 	$(VPY) bench/bench_fronts_error.py
+	$(VPY) bench/bench_drum_error.py --np $(NP)
 
 # study 000 at the study's N: the three fronts sweeps (resumable), then the
 # report (results/000_fronts/, the "Study 000" section of decks/README.md)
@@ -62,6 +63,17 @@ study000: setup
 	$(VPY) -m workflows.sweep workflows/sweeps/fronts_triangle_paper.toml --jobs $(NP)
 	$(VPY) -m workflows.sweep workflows/sweeps/fronts_linear_paper.toml --jobs $(NP)
 	$(VPY) -m workflows.fronts_report
+
+# study 002 at the small preset: the repose protocol for the three particle
+# sets (about an hour on 2 cores; a finished run is kept), then the report
+# (results/002_drum/, the "Study 002" section of decks/README.md)
+DRUM_PRESET ?= small
+study002: setup
+	@for s in round convex nonconvex; do \
+	  test -f out/drum/$(DRUM_PRESET)_$$s/run.json || echo $$s; done | \
+	  xargs -r -P $(NP) -I{} $(VENV)/bin/lmp -in decks/drum.in -var preset $(DRUM_PRESET) \
+	    -var shapes {} -var out out/drum/$(DRUM_PRESET)_{} -log none -screen none
+	$(VPY) -m workflows.drum_report --preset $(DRUM_PRESET)
 
 # every published claim beside the committed products under results/ (out/scorecard.md, .json)
 scorecard: setup

@@ -7,15 +7,18 @@
 * Per frame: N and N / N_total (Fig. 10: the mobile particles over all the
   particles in the drum), the mobile set's centre-of-mass height h above
   the drum's lowest point and its speed relative to the drum (Fig. 8), its
-  density (particle area over the area of its alpha shape, Fig. 9), and the
-  surface angle of the whole filling, raw and as the 10-frame moving
-  average (postprocess.drum_surface; Fig. 3).
+  density (particle area over the area of its alpha shape, Fig. 9; the
+  shape of the centres grown by a mean radius, ours, so that a small
+  avalanche cannot exceed 1), and the surface angle of the whole filling,
+  raw and as the 10-frame moving average (postprocess.drum_surface; Fig. 3),
+  positive when the surface rises the way the drum turns (counter-clockwise
+  for omega > 0: rising to +x).
 * Avalanches as events, with phi_MS before and phi_R after each
   (postprocess.avalanche_events). The angles of repose and of marginal
   stability are the mean and standard deviation over the avalanches that
   start after ``from_time`` (with ``stages``, the deck's stages.txt: the
   start of the stop-and-go cycles, section 3.1).
-* ``bulk_slide_share``: the share of avalanche frames in which more than
+* ``bulk_slide_share``: the share of the counted avalanches' frames in which more than
   half of the particles move, the whole filling sliding on the particles at
   the wall (the study's ball-bearing effect of round particles, the "neck"
   of Fig. 10).
@@ -32,7 +35,7 @@ import numpy as np
 from postprocess.analysis import Analysis, Param
 from postprocess.avalanche_events import attach_angles, find_avalanches, moving_average
 from postprocess.drum_log import cycles_start, read_energy, read_stages
-from postprocess.drum_surface import alpha_shape, surface_angle
+from postprocess.drum_surface import alpha_shape, grown_area, surface_angle
 from postprocess.params import check_positive
 
 __all__ = ["Avalanches", "alpha_shape", "surface_angle"]
@@ -121,6 +124,9 @@ class Avalanches(Analysis):
         self._frames = []
         self._log = read_energy(self.drum_log) if self.drum_log else None
         self._from = self.from_time
+        # angles positive when the surface rises the way the drum carries the filling
+        turning = self._log.drum_omega if self._log is not None else np.array([self.omega])
+        self._sense = -1.0 if turning[np.argmax(np.abs(turning))] < 0 else 1.0
         if self.stages:
             self._from = cycles_start(read_stages(self.stages))
 
@@ -146,13 +152,12 @@ class Avalanches(Analysis):
             base = cy - self.drum_radius if self.drum_radius is not None else 0.0
             row["com_height"] = float(np.dot(area, y[mobile]) / area.sum()) - base
             row["speed"] = float(np.hypot(np.dot(area, ux[mobile]), np.dot(area, uy[mobile])) / area.sum())
-            shape_area, _ = alpha_shape(np.column_stack([x[mobile], y[mobile]]),
-                                        self.alpha or 3.0 * float(np.mean(r)))
-            if shape_area > 0:
-                row["density"] = float(math.pi * np.sum(r[mobile] ** 2) / shape_area)
+            shape_area = grown_area(np.column_stack([x[mobile], y[mobile]]),
+                                    self.alpha or 3.0 * float(np.mean(r)), float(np.mean(r[mobile])))
+            row["density"] = float(math.pi * np.sum(r[mobile] ** 2) / shape_area)
         if self.drum_radius is not None:
-            row["surface_angle"] = abs(surface_angle(x, y, r, self.centre, self.drum_radius,
-                                                     self.alpha, self.wall_clearance))
+            row["surface_angle"] = self._sense * surface_angle(x, y, r, self.centre, self.drum_radius,
+                                                               self.alpha, self.wall_clearance)
         self._frames.append(row)
 
     def _conclude(self):
@@ -177,7 +182,7 @@ class Avalanches(Analysis):
             d["counted"] = e.start >= start
             table.append(d)
         in_events = np.zeros(len(frames), bool)
-        for e in events:
+        for e in counted:
             in_events[e.first:e.last + 1] = True
         sliding = np.array(mobile) > 0.5 * n_total
         out = {"series": frames, "avalanches": table, "n_total": n_total,

@@ -11,18 +11,26 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from scipy.spatial import Delaunay, QhullError
 
 
 def alpha_shape(points: np.ndarray, alpha: float) -> tuple[float, np.ndarray]:
     """(area, boundary vertex indices) of the alpha shape of 2-D points."""
+    area, boundary, _ = alpha_shape_outline(points, alpha)
+    return area, boundary
+
+
+def alpha_shape_outline(points: np.ndarray, alpha: float) -> tuple[float, np.ndarray, float]:
+    """(area, boundary vertex indices, boundary length) of the alpha shape of 2-D points."""
     if len(points) < 3:
-        return 0.0, np.arange(len(points))
+        return 0.0, np.arange(len(points)), 0.0
     try:
         tri = Delaunay(points)
     except QhullError:
-        return 0.0, np.arange(len(points))
+        return 0.0, np.arange(len(points)), 0.0
     a, b, c = (points[tri.simplices[:, k]] for k in range(3))
     ab = np.linalg.norm(b - a, axis=1)
     bc = np.linalg.norm(c - b, axis=1)
@@ -34,8 +42,22 @@ def alpha_shape(points: np.ndarray, alpha: float) -> tuple[float, np.ndarray]:
     kept = tri.simplices[keep]
     edges = np.sort(np.concatenate([kept[:, [0, 1]], kept[:, [1, 2]], kept[:, [2, 0]]]), axis=1)
     unique, counts = np.unique(edges, axis=0, return_counts=True)
-    boundary = np.unique(unique[counts == 1])
-    return float(area[keep].sum()), boundary
+    outer = unique[counts == 1]
+    boundary = np.unique(outer)
+    length = float(np.linalg.norm(points[outer[:, 0]] - points[outer[:, 1]], axis=1).sum())
+    return float(area[keep].sum()), boundary, length
+
+
+def grown_area(points: np.ndarray, alpha: float, radius: float) -> float:
+    """Area of the alpha shape of particle centres grown by one particle radius.
+
+    Steiner's formula for a set grown by r, A + P r + pi r^2 (exact for a
+    convex shape), so that a set of particles covers its own area: the
+    centres' shape alone leaves out the particles' outer halves, and a
+    density over it exceeds 1 for small avalanches.
+    """
+    area, _, length = alpha_shape_outline(points, alpha)
+    return area + length * radius + math.pi * radius ** 2
 
 
 def surface_particles(x, y, radius, centre, drum_radius, alpha=None, wall_clearance=None) -> np.ndarray:
@@ -53,7 +75,7 @@ def surface_particles(x, y, radius, centre, drum_radius, alpha=None, wall_cleara
 
 
 def surface_angle(x, y, radius, centre, drum_radius, alpha=None, wall_clearance=None) -> float:
-    """Mean local slope angle [deg] of the free surface of a drum filling."""
+    """Mean local slope angle [deg] of the free surface of a drum filling, positive rising to +x."""
     free = surface_particles(x, y, radius, centre, drum_radius, alpha, wall_clearance)
     dx, dy = np.diff(x[free]), np.diff(y[free])
     return float(np.degrees(np.mean(np.arctan2(dy, dx))))

@@ -82,6 +82,23 @@ def heap_quantities(out: Path, seed: int) -> dict:
     return {"angle_free": angles["free"], "angle_retarded": angles["retarded"]}
 
 
+def drum_quantities(out: Path) -> dict:
+    import json
+
+    from postprocess.avalanches import Avalanches
+    from postprocess.io.dump import Trajectory
+
+    facts = json.loads((out / "particles.json").read_text())
+    result = Avalanches(drum_radius=facts["drum_radius"], drum_log=out / "energy.txt").run(
+        Trajectory([out / "dump.drum.zst"])).results
+    series = result["series"]
+    end = series[-1]["time"]
+    rest = [f["surface_angle"] for f in series if f["time"] >= end - 0.2]
+    energy = np.loadtxt(out / "energy.txt")
+    return {"final_surface_angle": float(np.mean(rest)), "final_com_x": float(energy[-1, 3]),
+            "final_com_y": float(energy[-1, 4])}
+
+
 # scene -> (deck, variables, seed variable, quantities from the run folder); heap runs its own decks
 SCENES = {
     "chute": ("decks/chute.in", {"dam": 1, "t_flow": 1.3}, "seed", chute_quantities),
@@ -89,6 +106,7 @@ SCENES = {
     "psm": ("decks/psm.in", {"t_flow": 1.6}, "seed", psm_quantities),
     "bidisperse": ("decks/bidisperse.in", {"ratio": 3, "vs": 0.6}, "seed", bidisperse_quantities),
     "heap": ("decks/validation/heap.in", {}, "seed", heap_quantities),
+    "drum": ("decks/drum.in", {"shapes": "nonconvex"}, "seed", drum_quantities),
 }
 
 

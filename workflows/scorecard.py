@@ -15,6 +15,7 @@ from __future__ import annotations
 import argparse
 import csv
 import json
+import math
 import statistics
 import sys
 import tomllib
@@ -131,10 +132,67 @@ def speed_peak(t: dict) -> dict:
                 AGREES if ok else DIFFERS)
 
 
+def drum_angle(claim: dict, summary: dict) -> dict:
+    """Study 002's angles: agrees when |ours - published| <= 2 x the combined standard deviation
+    over avalanches (ours, and the study's where it gives one), else differs."""
+    run = summary.get("runs", {}).get(claim["select"]["shapes"])
+    if not run or run.get(claim["key"]) is None:
+        return _row(None, None, None, NOT_RUN)
+    ours, sd = run[claim["key"]], run[claim["key"] + "_std"]
+    combined = math.hypot(sd, claim.get("published_sd", 0.0))
+    verdict = AGREES if abs(ours - claim["published"]) <= 2 * combined else DIFFERS
+    return _row(round(ours, 2), f"{summary['preset']}, 1 seed, {run['n_avalanches']} avalanches",
+                round(sd, 2), verdict)
+
+
+def drum_round_lower(f: dict) -> dict:
+    """Agrees when round phi_R is below both non-round sets' by more than 2 combined sd."""
+    g = f.get("round_below_nonround_repose")
+    if not g:
+        return _row(None, None, None, NOT_RUN)
+    gaps = {k: round(v["difference"], 2) for k, v in g.items()}
+    ok = all(v["in_sd"] is not None and v["in_sd"] > 2 for v in g.values())
+    trend = all(v["difference"] > 0 for v in g.values())
+    return _row(gaps, "small, 1 seed", None, AGREES if ok else TREND if trend else DIFFERS)
+
+
+def drum_convex_repose(f: dict) -> dict:
+    """Agrees when convex and non-convex phi_R differ by at most 2 combined sd."""
+    g = f.get("convex_nonconvex_repose")
+    if not g:
+        return _row(None, None, None, NOT_RUN)
+    ok = g["in_sd"] is not None and abs(g["in_sd"]) <= 2
+    return _row(round(g["difference"], 2), "small, 1 seed", round(g["combined_sd"], 2), AGREES if ok else DIFFERS)
+
+
+def drum_nonconvex_stability(f: dict) -> dict:
+    """Agrees when non-convex phi_MS exceeds convex by at least 1 combined sd (the study's own
+    separation is 3.76 deg over a combined 2.96 deg, 1.3 sd), trend only when above but closer."""
+    g = f.get("nonconvex_above_convex_stability")
+    if not g:
+        return _row(None, None, None, NOT_RUN)
+    verdict = AGREES if g["in_sd"] is not None and g["in_sd"] >= 1 else TREND if g["difference"] > 0 else DIFFERS
+    return _row(round(g["difference"], 2), "small, 1 seed", round(g["combined_sd"], 2), verdict)
+
+
+def drum_ball_bearing(f: dict) -> dict:
+    """Agrees when round fillings spend the largest share of avalanche frames sliding as a whole."""
+    shares = f.get("bulk_slide_share")
+    if not shares or "round" not in shares:
+        return _row(None, None, None, NOT_RUN)
+    others = [v for k, v in shares.items() if k != "round"]
+    ok = others and shares["round"] > max(others)
+    return _row({k: round(v, 3) for k, v in shares.items()}, "small, 1 seed", None, AGREES if ok else DIFFERS)
+
+
 SUMMARY_RULES = {"single_head": ("circular", single_head), "vortex_pair": ("circular", vortex_pair),
                  "head_scaling": ("circular", head_scaling), "rear_push": ("circular", rear_push),
                  "drag_instability": ("linear", drag_instability), "head_width": ("linear", head_width),
-                 "head_tail": ("triangle", head_tail), "speed_peak": ("triangle", speed_peak)}
+                 "head_tail": ("triangle", head_tail), "speed_peak": ("triangle", speed_peak),
+                 "drum_round_lower": ("findings", drum_round_lower),
+                 "drum_convex_repose": ("findings", drum_convex_repose),
+                 "drum_nonconvex_stability": ("findings", drum_nonconvex_stability),
+                 "drum_ball_bearing": ("findings", drum_ball_bearing)}
 
 
 def evaluate(claim: dict, root: Path = PROJECT_ROOT) -> dict:
@@ -144,6 +202,8 @@ def evaluate(claim: dict, root: Path = PROJECT_ROOT) -> dict:
         return {**base, **_row(None, None, None, NOT_RUN)}
     if claim["rule"] == "within_scatter":
         return {**base, **within_scatter(claim, path)}
+    if claim["rule"] == "drum_angle":
+        return {**base, **drum_angle(claim, json.loads(path.read_text()))}
     part, rule = SUMMARY_RULES[claim["rule"]]
     summary = json.loads(path.read_text())
     if part not in summary:
@@ -154,7 +214,7 @@ def evaluate(claim: dict, root: Path = PROJECT_ROOT) -> dict:
 def load_claims(path: Path) -> list[dict]:
     claims = tomllib.loads(path.read_text())["claim"]
     for claim in claims:
-        if claim["rule"] != "within_scatter" and claim["rule"] not in SUMMARY_RULES:
+        if claim["rule"] not in ("within_scatter", "drum_angle") and claim["rule"] not in SUMMARY_RULES:
             raise ValueError(f"{path}: claim {claim['id']}: unknown rule '{claim['rule']}'")
     return claims
 

@@ -1,0 +1,197 @@
+"""Study 002's report: analyse the drum runs into results/002_drum/, draw the figures, and
+write the "Study 002" section of decks/README.md from those products.
+
+    python -m workflows.drum_report [--out out/drum] [--results results/002_drum] [--preset small]
+
+Inputs: the repose-protocol runs ``<out>/<preset>_<shapes>/`` of decks/drum.in
+(``make study002``). Each is analysed by postprocess avalanches with the
+run's drum radius, its energy log (the drum's omega per frame) and its
+stages (avalanches counted from the first stop-and-go cycle). Products:
+``<results>/<preset>/<shapes>.json`` (scalars, the avalanche table, the run's
+variables, wall time and revision; no per-frame series), ``index.csv`` (one
+row per run), ``figures/<shapes>_<preset>.png`` and ``summary.json`` (the
+angles, the study's qualitative findings as measured, and the speed-against-
+error table when bench/bench_drum_error.py has written it).
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import io
+import json
+import math
+import sys
+from pathlib import Path
+
+from postprocess.avalanches import Avalanches
+from postprocess.drum_log import read_energy
+from postprocess.io.dump import Trajectory
+from postprocess.io.output import write_atomic, write_json
+from postprocess.plots import drum_avalanches_plot
+from workflows.deck_runner import PROJECT_ROOT
+
+SHAPES = ("round", "convex", "nonconvex")
+# section 3.1 of the study (seeds/002_18fc46d6015d74b0.txt)
+PUBLISHED = {"round": {"phi_R": 18.7, "phi_MS": 38.42, "phi_MS_sd": 1.49},
+             "convex": {"phi_R": 29.3, "phi_MS": 41.38, "phi_MS_sd": 1.9},
+             "nonconvex": {"phi_R": 28.8, "phi_MS": 45.14, "phi_MS_sd": 2.26}}
+BEGIN, END = "<!-- study 002: begin (workflows/drum_report.py) -->", "<!-- study 002: end -->"
+INDEX_COLUMNS = ("shapes", "preset", "seed", "status", "angle_of_repose", "angle_of_repose_std",
+                 "angle_of_marginal_stability", "angle_of_marginal_stability_std", "n_avalanches",
+                 "bulk_slide_share", "wall_s", "grain_discs")
+
+
+def analyse(run: Path) -> tuple[Avalanches, dict]:
+    facts = json.loads((run / "particles.json").read_text())
+    analysis = Avalanches(drum_radius=facts["drum_radius"], drum_log=str(run / "energy.txt"),
+                          stages=str(run / "stages.txt"))
+    analysis.run(Trajectory(sorted(run.glob("dump.drum*"))))
+    return analysis, facts
+
+
+def product(analysis: Avalanches, facts: dict, record: dict) -> dict:
+    r = analysis.results
+    keep = {k: r[k] for k in analysis.scalars}
+    return {**keep, "avalanches": r["avalanches"], "counted_from": r["counted_from"],
+            "note": r.get("note"), "particles": facts,
+            "run": {k: record.get(k) for k in ("variables", "wall_s", "nprocs", "git_revision",
+                                               "lammps_version", "plugin_version")}}
+
+
+def _gap(a: dict, b: dict, key: str) -> dict:
+    """b - a for one angle, in units of the two runs' combined avalanche-to-avalanche scatter."""
+    sd = math.hypot(a[f"{key}_std"], b[f"{key}_std"])
+    delta = b[key] - a[key]
+    return {"difference": delta, "combined_sd": sd, "in_sd": delta / sd if sd > 0 else None}
+
+
+def findings(p: dict) -> dict:
+    """The study's qualitative statements (sections 3.1, 3.5), each as a measured number."""
+    out = {}
+    have = [s for s in SHAPES if s in p and p[s].get("angle_of_repose") is not None]
+    if {"round", "convex", "nonconvex"} <= set(have):
+        r, c, n = p["round"], p["convex"], p["nonconvex"]
+        out["round_below_nonround_repose"] = {"convex": _gap(r, c, "angle_of_repose"),
+                                              "nonconvex": _gap(r, n, "angle_of_repose")}
+        out["convex_nonconvex_repose"] = _gap(c, n, "angle_of_repose")
+        out["nonconvex_above_convex_stability"] = _gap(c, n, "angle_of_marginal_stability")
+    if "round" in p and ("convex" in p or "nonconvex" in p):
+        out["bulk_slide_share"] = {s: p[s]["bulk_slide_share"] for s in SHAPES if s in p}
+    return out
+
+
+def _fmt(value, digits=3):
+    return "-" if value is None else f"{value:.{digits}g}"
+
+
+def markdown(summary: dict) -> str:
+    preset = summary["preset"]
+    lines = [BEGIN, "", "### Study 002: rotating drum, reproduction", "",
+             f"Measured by `make study002` (`decks/drum.in`, preset `{preset}`, seed 1, repose protocol "
+             "of section 3.1), analysed by `postprocess avalanches`; products in `results/002_drum/`. "
+             "phi_R is the mean surface angle at rest after each avalanche of the stop-and-go cycles, "
+             "phi_MS the largest 10-frame-mean angle before it; +- is the standard deviation over those "
+             "avalanches.", "",
+             "| particles | phi_R ours | phi_R study | phi_MS ours | phi_MS study | avalanches | "
+             "bulk-slide share | wall time |", "|---|---|---|---|---|---|---|---|"]
+    for shape in SHAPES:
+        p = summary["runs"].get(shape)
+        pub = PUBLISHED[shape]
+        if p is None:
+            lines.append(f"| {shape} | not run | {pub['phi_R']} | not run | {pub['phi_MS']} +- "
+                         f"{pub['phi_MS_sd']} | | | |")
+            continue
+        lines.append(f"| {shape} | {_fmt(p['angle_of_repose'])} +- {_fmt(p['angle_of_repose_std'], 2)} | "
+                     f"{pub['phi_R']} | {_fmt(p['angle_of_marginal_stability'])} +- "
+                     f"{_fmt(p['angle_of_marginal_stability_std'], 2)} | {pub['phi_MS']} +- {pub['phi_MS_sd']} | "
+                     f"{p['n_avalanches']} | {_fmt(p['bulk_slide_share'], 2)} | "
+                     f"{_fmt((p.get('run') or {}).get('wall_s'), 3)} s |")
+    f = summary.get("findings", {})
+    lines += ["", "The study's findings, as measured (differences in units of the two runs' combined "
+              "avalanche-to-avalanche standard deviation):", ""]
+    if "round_below_nonround_repose" in f:
+        g = f["round_below_nonround_repose"]
+        lines.append(f"- round against non-round phi_R: convex {_fmt(g['convex']['difference'])} deg "
+                     f"({_fmt(g['convex']['in_sd'], 2)} sd), non-convex {_fmt(g['nonconvex']['difference'])} deg "
+                     f"({_fmt(g['nonconvex']['in_sd'], 2)} sd); the study: 10.6 and 10.1 deg.")
+        g = f["convex_nonconvex_repose"]
+        lines.append(f"- convex against non-convex phi_R: {_fmt(g['difference'])} deg "
+                     f"({_fmt(g['in_sd'], 2)} sd); the study: -0.5 deg, \"almost identical\".")
+        g = f["nonconvex_above_convex_stability"]
+        lines.append(f"- non-convex against convex phi_MS: {_fmt(g['difference'])} deg "
+                     f"({_fmt(g['in_sd'], 2)} sd); the study: +3.76 deg.")
+    if "bulk_slide_share" in f:
+        shares = ", ".join(f"{s} {_fmt(v, 2)}" for s, v in f["bulk_slide_share"].items())
+        lines.append(f"- ball-bearing sliding (share of avalanche frames with over half of the filling "
+                     f"moving): {shares}; the study sees it for round particles only.")
+    lines.append("- fraying of the energy-height cycles with omega (Figs. 4-6): not measured here; it "
+                 "needs the rotate protocol at the four omegas (5 turns each, 200-700 s of drum time).")
+    if summary.get("bench"):
+        lines += ["", "Speed against error (`bench/bench_drum_error.py`, its own reduced scene; see its "
+                  "header):", "", "```", *summary["bench"].strip().splitlines(), "```"]
+    lines += ["", "Figures: `results/002_drum/figures/` (Fig. 3, 8, 9, 10 and 4-6 panels per run).", "", END]
+    return "\n".join(lines)
+
+
+def write_section(readme: Path, text: str) -> None:
+    body = readme.read_text()
+    if BEGIN in body and END in body:
+        body = body[:body.index(BEGIN)] + text + body[body.index(END) + len(END):]
+    else:
+        body = body.rstrip("\n") + "\n\n" + text + "\n"
+    readme.write_text(body)
+
+
+def write_index(path: Path, rows: list[dict]) -> None:
+    buffer = io.StringIO()
+    writer = csv.DictWriter(buffer, fieldnames=INDEX_COLUMNS, lineterminator="\n")
+    writer.writeheader()
+    for row in rows:
+        writer.writerow({k: row.get(k) for k in INDEX_COLUMNS})
+    write_atomic(path, buffer.getvalue().encode())
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m workflows.drum_report", description=__doc__.splitlines()[0])
+    parser.add_argument("--out", type=Path, default=PROJECT_ROOT / "out" / "drum")
+    parser.add_argument("--results", type=Path, default=PROJECT_ROOT / "results" / "002_drum")
+    parser.add_argument("--readme", type=Path, default=PROJECT_ROOT / "decks" / "README.md")
+    parser.add_argument("--preset", default="small", choices=["tiny", "small", "paper"])
+    args = parser.parse_args(argv)
+    runs, rows = {}, []
+    for shape in SHAPES:
+        run = args.out / f"{args.preset}_{shape}"
+        if not (run / "run.json").is_file():
+            print(f"drum_report: {run}: not finished, left out", file=sys.stderr)
+            continue
+        analysis, facts = analyse(run)
+        record = json.loads((run / "run.json").read_text())
+        p = product(analysis, facts, record)
+        runs[shape] = p
+        (args.results / args.preset).mkdir(parents=True, exist_ok=True)
+        (args.results / "figures").mkdir(parents=True, exist_ok=True)
+        write_json(args.results / args.preset / f"{shape}.json", p, sort_keys=True)
+        drum_avalanches_plot(analysis.results, args.results / "figures" / f"{shape}_{args.preset}.png",
+                             read_energy(run / "energy.txt"))
+        rows.append({**{k: p.get(k) for k in INDEX_COLUMNS}, "shapes": shape, "preset": args.preset,
+                     "seed": (record.get("variables") or {}).get("seed", 1), "status": "ok",
+                     "wall_s": record.get("wall_s"), "grain_discs": facts["grain_discs"]})
+        print(f"{shape}: phi_R {_fmt(p['angle_of_repose'])}, phi_MS {_fmt(p['angle_of_marginal_stability'])}, "
+              f"{p['n_avalanches']} avalanches")
+    if not runs:
+        print(f"drum_report: no finished runs under {args.out}", file=sys.stderr)
+        return 1
+    write_index(args.results / "index.csv", rows)
+    summary = {"preset": args.preset, "published": PUBLISHED, "findings": findings(runs),
+               "runs": {s: {k: v for k, v in p.items() if k != "avalanches"} for s, p in runs.items()}}
+    bench = args.results / "bench_drum_error.txt"
+    if bench.exists():
+        summary["bench"] = bench.read_text()
+    write_json(args.results / "summary.json", summary, sort_keys=True)
+    write_section(args.readme, markdown(summary))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
