@@ -194,6 +194,16 @@ def write(out: Path, built: dict, args) -> dict:
         _atomic_text(out / "bodies.rigid", "\n".join(rows) + "\n")
     areas = built["areas"]
     masses = args.density * areas
+    # the smallest mass a contact can meet: a body's own, or I / d^2 for a push at its
+    # farthest disc (a thin body turns before it moves: its damping and spring act on that)
+    effective = []
+    for poly, shift, clump, area in zip(built["polygons"], built["offsets"], built["clumps"], areas):
+        mass = args.density * area
+        if clump is None:
+            effective.append(0.5 * mass)        # a disc: I / r^2 = m / 2
+            continue
+        reach = np.hypot(*(clump.centres - clump.centre).T).max() + clump.disc_radius
+        effective.append(min(mass, clump.inertia[2] / reach ** 2))
     discs_per = [1 if c is None else len(c.centres) for c in built["clumps"]]
     facts = {
         "shapes": args.shapes, "count": args.count, "seed": args.seed,
@@ -208,7 +218,8 @@ def write(out: Path, built: dict, args) -> dict:
         "median_area": float(np.median(areas)), "mean_area": float(areas.mean()),
         "solid_area": float(areas.sum()),
         "nonconvex_area_share": float(areas[built["is_cluster"]].sum() / areas.sum()),
-        "smallest_mass": float(masses.min()), "density": args.density,
+        "smallest_mass": float(masses.min()), "smallest_effective_mass": float(min(effective)),
+        "density": args.density,
     }
     _atomic_text(out / "particles.json", json.dumps(facts, indent=1, sort_keys=True) + "\n")
     variables = [f"variable particle_count equal {args.count}",
@@ -216,6 +227,7 @@ def write(out: Path, built: dict, args) -> dict:
                  f"variable clumps equal {int(facts['clumps'])}",
                  f"variable mean_radius equal {facts['mean_radius']:.12g}",
                  f"variable smallest_mass equal {facts['smallest_mass']:.12g}",
+                 f"variable smallest_effective_mass equal {facts['smallest_effective_mass']:.12g}",
                  f"variable mean_particle_mass equal {float(masses.mean()):.12g}",
                  f"variable mean_particle_discs equal {facts['discs_per_particle_mean']:.12g}",
                  f"variable drum_radius_used equal {args.drum_radius:.12g}"]

@@ -10,31 +10,31 @@ seeds_measured:
 - 3
 lammps_version: 2025.7.22.4.0
 plugin_version: 0.1.0
-git_revision: 1050a9c9a50e
+git_revision: f05a20796e1a
 made: '2026-12-16'
 tolerance_rule: 2 x the standard deviation over the seeds measured
 quantities:
   final_surface_angle:
-    reference: 2.5145235509808472
-    tolerance: 9.73314840200229
-    scatter: 4.866574201001145
+    reference: 1.7920135695720774
+    tolerance: 5.224268307278244
+    scatter: 2.612134153639122
     values:
-    - 2.5145235509808472
+    - 1.7920135695720774
     - 6.937456404152303
-    - 12.23457720112616
+    - 5.1477088286182076
   final_com_x:
-    reference: 0.005282623858
-    tolerance: 0.005161056196888815
-    scatter: 0.0025805280984444075
+    reference: 0.005095516266
+    tolerance: 0.005330386761114128
+    scatter: 0.002665193380557064
     values:
-    - 0.005282623858
+    - 0.005095516266
     - 0.009096313476
-    - 0.01020098065
+    - 0.01014632198
   final_com_y:
-    reference: -0.09190711499
-    tolerance: 0.006671139240909038
-    scatter: 0.003335569620454519
+    reference: -0.09211186007
+    tolerance: 0.006850868345226656
+    scatter: 0.003425434172613328
     values:
-    - -0.09190711499
+    - -0.09211186007
     - -0.08528075125
-    - -0.08926217841
+    - -0.08914659671
