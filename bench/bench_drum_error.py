@@ -1,9 +1,10 @@
 """Speed against error for study 002's drum (non-convex mixture, the costliest set).
 
-    python bench/bench_drum_error.py [--np 2] [--stiff] [--reuse] [--table FILE]
+    python bench/bench_drum_error.py [--np 2] [--count 120] [--stiff] [--only NAME ...] [--reuse] [--table FILE]
 
-A reduced drum measured in this run on this machine: 120 particles (the
-study's 178 : 314 ratio) in a drum of radius 0.5 sqrt(120/492) m, the repose
+A reduced drum measured in this run on this machine: --count particles
+(default 120, the study's 178 : 314 ratio) in a drum of radius
+0.5 sqrt(count/492) m, the repose
 protocol shortened to settle 2 s, rotate 10 s at pi/30, relax 2 s and 3
 stop-and-go cycles (ramp 1 s, hold 3.5 s, rest 3 s). Variants of the small
 preset's setting (k_scale 0.01, disc radius = spacing = 0.25 R_mean,
@@ -37,9 +38,12 @@ from postprocess.io.dump import Trajectory  # noqa: E402
 from workflows.deck_runner import DeckError, run_deck  # noqa: E402
 
 DECK = "decks/drum.in"
-COUNT = 120
-SCENE = {"shapes": "nonconvex", "preset": "small", "count": COUNT, "drum_radius": 0.5 * math.sqrt(COUNT / 492),
-         "settle": 2, "equilibrate": 10, "relax": 2, "cycles": 3, "ramp": 1, "hold": 3.5, "rest": 3}
+PROTOCOL = {"shapes": "nonconvex", "preset": "small", "settle": 2, "equilibrate": 10, "relax": 2, "cycles": 3,
+            "ramp": 1, "hold": 3.5, "rest": 3}
+
+
+def scene(count: int) -> dict:
+    return {**PROTOCOL, "count": count, "drum_radius": 0.5 * math.sqrt(count / 492)}
 BASE = {"k_scale": 0.01, "disc_radius": 0.25, "spacing": 0.25, "e": 0.3, "seed": 1}
 
 
@@ -47,9 +51,9 @@ def name_of(change: dict) -> str:
     return "base" if not change else "_".join(f"{k}{v}" for k, v in sorted(change.items()))
 
 
-def measure(change: dict, out_root: Path, reuse: bool) -> dict:
-    out = out_root / name_of(change)
-    variables = {**SCENE, **BASE, **change}
+def measure(change: dict, count: int, out_root: Path, reuse: bool) -> dict:
+    out = out_root / f"n{count}" / name_of(change)
+    variables = {**scene(count), **BASE, **change}
     if not (reuse and (out / "run.json").is_file()):
         try:
             run_deck(DECK, out, variables, timeout=6 * 3600)
@@ -57,7 +61,7 @@ def measure(change: dict, out_root: Path, reuse: bool) -> dict:
             reason = next((l for l in reversed(error.output.splitlines()) if "ERROR" in l), "failed")
             return {**change, "failed": reason}
     wall = float(json.loads((out / "run.json").read_text())["wall_s"])
-    result = Avalanches(drum_radius=SCENE["drum_radius"], drum_log=str(out / "energy.txt"),
+    result = Avalanches(drum_radius=variables["drum_radius"], drum_log=str(out / "energy.txt"),
                         stages=str(out / "stages.txt")).run(Trajectory([out / "dump.drum.zst"])).results
     return {**change, "wall_s": wall, "phi_R": result["angle_of_repose"], "phi_R_sd": result["angle_of_repose_std"],
             "phi_MS": result["angle_of_marginal_stability"],
@@ -71,7 +75,9 @@ def _f(value, digits=3):
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--np", type=int, default=2, help="runs at a time")
+    parser.add_argument("--count", type=int, default=120, help="particles in the reduced drum")
     parser.add_argument("--stiff", action="store_true", help="also the study's stiffness (k_scale 1)")
+    parser.add_argument("--only", nargs="+", help="run only these settings (base, seed2, k_scale0.1, ...)")
     parser.add_argument("--reuse", action="store_true", help="report runs already in --out")
     parser.add_argument("--out", type=Path, default=ROOT / "out" / "bench" / "drum_error")
     parser.add_argument("--table", type=Path, default=ROOT / "results" / "002_drum" / "bench_drum_error.txt")
@@ -79,8 +85,10 @@ def main(argv=None) -> int:
     plan = [{}, {"seed": 2}, {"seed": 3}, {"k_scale": 0.1}, {"spacing": 0.375}, {"e": 0.6}]
     if args.stiff:
         plan.insert(1, {"k_scale": 1})
+    if args.only:
+        plan = [c for c in plan if name_of(c) in args.only or not c]
     with ThreadPoolExecutor(max_workers=max(1, args.np)) as pool:
-        rows = list(pool.map(lambda c: measure(c, args.out, args.reuse), plan))
+        rows = list(pool.map(lambda c: measure(c, args.count, args.out, args.reuse), plan))
     base = rows[0]
     if "failed" in base or base["phi_R"] is None:
         print(f"the base run gave no angles: {base}", file=sys.stderr)
@@ -89,7 +97,7 @@ def main(argv=None) -> int:
              <= {"seed"} and r.get("phi_R") is not None]
     sd_r = statistics.stdev([r["phi_R"] for r in seeds]) if len(seeds) > 1 else None
     sd_ms = statistics.stdev([r["phi_MS"] for r in seeds]) if len(seeds) > 1 else None
-    lines = [f"drum, {COUNT} non-convex-mixture particles, shortened repose protocol (3 cycles); "
+    lines = [f"drum, {args.count} non-convex-mixture particles, shortened repose protocol (3 cycles); "
              f"scatter over seeds 1-3 of the run means: phi_R {_f(sd_r)} deg, phi_MS {_f(sd_ms)} deg",
              f"{'setting':<22}{'wall s':>9}{'x base':>8}{'phi_R':>8}{'+-':>6}{'phi_MS':>8}{'+-':>6}"
              f"{'dR/sd':>7}{'dMS/sd':>8}{'aval':>6}"]
