@@ -31,7 +31,7 @@ REFERENCE_DIR = PROJECT_ROOT / "tests" / "reference"
 TOLERANCE_SCATTERS = 2.0
 
 
-def _dam_normal(angle_deg: float):
+def dam_normal(angle_deg: float):
     theta = math.radians(angle_deg)
     return (math.cos(theta), 0.0, -math.sin(theta))
 
@@ -42,7 +42,7 @@ def chute_quantities(out: Path) -> dict:
     from postprocess.io.forcefile import read_force_file
     from postprocess.runout import Runout
 
-    dam = Impact(normal=_dam_normal(40.0)).run([read_force_file(out / "forces.txt")]).results
+    dam = Impact(normal=dam_normal(40.0)).run([read_force_file(out / "forces.txt")]).results
     runout = Runout(flow_axis="x", vertical_axis="z", density=3030.0).run(Trajectory([out / "dump.flow"])).results
     return {"peak_dam_force": dam["peak_normal"], "time_of_peak": dam["time_of_peak"],
             "impulse": dam["impulse_normal"], "runout_front": runout["front"], "mu_global": runout["mu_global"]}

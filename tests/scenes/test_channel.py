@@ -2,20 +2,27 @@
 
 import pytest
 
+from postprocess.impact import Impact
 from postprocess.io.dump import iter_frames
 from postprocess.io.forcefile import read_force_file
 from workflows.deck_runner import run_deck
+from workflows.reference import load
 
 DECK = "decks/channel.in"
 
 
 @pytest.mark.parametrize("nprocs", [1, 2])
 def test_tiny_channel_produces_forces_and_dump(out, nprocs):
-    run = run_deck(DECK, out, {"angle": 50, "cs": "cs4"}, nprocs)
+    ref = load("channel")
+    run = run_deck(DECK, out, {"angle": 50, "cs": "cs4", "seed": ref["seed"]}, nprocs)
     forces = read_force_file(out / "forces.txt")
     assert forces.columns == ["TimeStep", "time", "plate_fx", "plate_fy", "plate_fz"]
     assert forces["time"][-1] == pytest.approx(0.8, abs=0.002)
-    assert forces["plate_fx"].max() > 0, "the flow must reach the plate"
+    # the plate's peak is the reference seed's (tests/reference/channel.yaml); 2 ranks sum in
+    # another order and then differ like another seed: within the seeds' scatter
+    peak = Impact(normal=(1.0, 0.0, 0.0)).run([forces]).results["peak_normal"]
+    q = ref["quantities"]["peak_plate_force"]
+    assert abs(peak - q["reference"]) <= q["tolerance"]
     frames = list(iter_frames(out / "dump.flow"))
     assert len(frames) > 10 and frames[-1].natoms == 300
     assert run.record()["variables"]["cs"] == "cs4"

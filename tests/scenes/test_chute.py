@@ -6,9 +6,11 @@ import math
 import numpy as np
 import pytest
 
+from postprocess.impact import Impact
 from postprocess.io.dump import iter_frames
 from postprocess.io.forcefile import read_force_file
 from workflows.deck_runner import run_deck
+from workflows.reference import dam_normal, load
 
 CHUTE, PSM = "decks/chute.in", "decks/psm.in"
 DENSITY_CS6 = 3030.0
@@ -17,11 +19,21 @@ G = 9.81
 
 @pytest.mark.parametrize("nprocs", [1, 2])
 def test_tiny_chute_with_dam_produces_forces_dump_and_snapshots(out, nprocs):
-    run = run_deck(CHUTE, out, {"dam": 1, "t_flow": 1.3}, nprocs)
+    ref = load("chute")
+    run = run_deck(CHUTE, out, {"dam": 1, "t_flow": 1.3, "seed": ref["seed"]}, nprocs)
     forces = read_force_file(out / "forces.txt")
     assert forces.columns == ["TimeStep", "time", "dam_fx", "dam_fy", "dam_fz"]
     assert forces["time"][-1] == pytest.approx(1.3, abs=0.006)
-    assert forces["dam_fx"].max() > 0, "the flow must reach the dam"
+    # the dam's impulse and time of peak are the reference seed's (tests/reference/chute.yaml)
+    # within the seeds' scatter, on 2 ranks too; the peak itself is one collision's spike
+    # (3.44 N on 2 ranks against 2.81 +- 0.31 N serial), so it is checked serially only
+    dam = Impact(normal=dam_normal(40.0)).run([forces]).results
+    for name, value in (("impulse", dam["impulse_normal"]), ("time_of_peak", dam["time_of_peak"])):
+        q = ref["quantities"][name]
+        assert abs(value - q["reference"]) <= q["tolerance"], name
+    if nprocs == 1:
+        q = ref["quantities"]["peak_dam_force"]
+        assert abs(dam["peak_normal"] - q["reference"]) <= q["tolerance"]
     frames = list(iter_frames(out / "dump.flow"))
     assert len(frames) > 20 and all(f.natoms == 600 for f in frames)
     deposit = list(iter_frames(out / "dump.deposit"))

@@ -40,14 +40,19 @@ def test_unknown_preset_is_refused_with_its_name(out):
 
 
 def test_run_json_records_deck_variables_versions_and_ranks(out):
+    import time
+
+    started = time.monotonic()
     run = run_deck(COLLISION, out, {"e": 0.7}, nprocs=2)
+    elapsed = time.monotonic() - started
     record = run.record()
     assert record["deck"] == "validation/collision"
     assert record["preset"] == "tiny"
     assert record["variables"]["e"] == "0.7"
     assert record["lammps_version"] == "2025.7.22.4.0"
     assert record["nprocs"] == 2
-    assert record["wall_s"] >= 0.0
+    # the deck's own timer: inside the time the whole command took
+    assert 0.0 < record["wall_s"] <= elapsed
     assert len(record["git_revision"]) > 0
     assert not (run.out / ".variables.txt").exists()
     assert not list(run.out.glob("*.tmp"))
