@@ -59,8 +59,9 @@ def channel_quantities(out: Path) -> dict:
 def psm_quantities(out: Path) -> dict:
     from workflows.psm_report import summarise
 
-    buildings = summarise(out)["buildings"]
-    return {f"peak_{name}": b["peak_normal"] for name, b in buildings.items()}
+    summary = summarise(out)
+    peaks = {f"peak_{name}": b["peak_normal"] for name, b in summary["buildings"].items()}
+    return {**peaks, "lateral_spread": summary["lateral_spread"]}
 
 
 def bidisperse_quantities(out: Path) -> dict:

@@ -10,7 +10,7 @@ seeds_measured:
 - 3
 lammps_version: 2025.7.22.4.0
 plugin_version: 0.1.0
-git_revision: f3e278877191
+git_revision: 1c043d2ba9c3
 made: '2026-12-16'
 tolerance_rule: 2 x the standard deviation over the seeds measured
 quantities:
@@ -38,3 +38,11 @@ quantities:
     - 0.0586849
     - 0.0902444
     - 0.0804371
+  lateral_spread:
+    reference: 0.9431376799999998
+    tolerance: 0.041791364526429765
+    scatter: 0.020895682263214883
+    values:
+    - 0.9431376799999998
+    - 0.9847915099999998
+    - 0.9668984399999996

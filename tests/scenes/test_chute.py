@@ -87,7 +87,7 @@ def test_dam_impulse_balances_the_momentum_the_avalanche_loses(out):
 
 
 def test_tiny_psm_writes_every_building_and_row(out):
-    run_deck(PSM, out, {"t_flow": 1.6})
+    run_deck(PSM, out, {"t_flow": 1.6, "seed": load("psm")["seed"]})
     forces = read_force_file(out / "forces.txt")
     names = ["left", "middle", "right"] + [f"row{k}" for k in range(1, 8)]
     assert forces.columns == ["TimeStep", "time"] + [f"{n}_{c}" for n in names for c in ("fx", "fy", "fz")]
@@ -100,7 +100,8 @@ def test_tiny_psm_writes_every_building_and_row(out):
     assert summary["rows"]["row1"] == pytest.approx(
         np.linalg.norm(np.column_stack([forces[f"row1_f{c}"] for c in "xyz"]), axis=1).max())
     assert summary["buildings"]["left"]["peak_normal"] == pytest.approx(forces["left_fx"].max())
-    assert 0 < summary["lateral_spread"] < 1.6
+    spread = load("psm")["quantities"]["lateral_spread"]
+    assert abs(summary["lateral_spread"] - spread["reference"]) <= spread["tolerance"]
 
 
 def test_tiny_psm_without_matrix_has_zero_row_forces(out):
