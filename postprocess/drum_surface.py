@@ -11,8 +11,6 @@
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 from scipy.spatial import Delaunay, QhullError
 
@@ -48,16 +46,35 @@ def alpha_shape_outline(points: np.ndarray, alpha: float) -> tuple[float, np.nda
     return float(area[keep].sum()), boundary, length
 
 
-def grown_area(points: np.ndarray, alpha: float, radius: float) -> float:
-    """Area of the alpha shape of particle centres grown by one particle radius.
+def grown_area(points: np.ndarray, alpha: float, radii: np.ndarray) -> float:
+    """Area of the alpha shape of particle centres grown to cover the particles.
 
-    Steiner's formula for a set grown by r, A + P r + pi r^2 (exact for a
-    convex shape), so that a set of particles covers its own area: the
-    centres' shape alone leaves out the particles' outer halves, and a
-    density over it exceeds 1 for small avalanches.
+    The union of the alpha-shape triangles grown by the mean radius and of
+    each particle's disc (shapely): the centres' shape alone leaves out the
+    particles' outer halves, and a density over it exceeds 1 for a small
+    avalanche (and is undefined for one or two particles).
     """
-    area, _, length = alpha_shape_outline(points, alpha)
-    return area + length * radius + math.pi * radius ** 2
+    from shapely import MultiPolygon, Point, Polygon, unary_union
+
+    radii = np.asarray(radii, dtype=float)
+    pieces = [Point(*p).buffer(r, quad_segs=8) for p, r in zip(points, radii)]
+    if len(points) >= 3:
+        try:
+            tri = Delaunay(points)
+        except QhullError:
+            tri = None
+        if tri is not None:
+            a, b, c = (points[tri.simplices[:, k]] for k in range(3))
+            ab = np.linalg.norm(b - a, axis=1)
+            bc = np.linalg.norm(c - b, axis=1)
+            ca = np.linalg.norm(a - c, axis=1)
+            area = 0.5 * np.abs((b - a)[:, 0] * (c - a)[:, 1] - (b - a)[:, 1] * (c - a)[:, 0])
+            with np.errstate(divide="ignore", invalid="ignore"):
+                keep = (area > 0) & (ab * bc * ca / (4.0 * area) < alpha)
+            triangles = [Polygon(points[s]) for s in tri.simplices[keep]]
+            if triangles:
+                pieces.append(MultiPolygon(triangles).buffer(float(radii.mean()), quad_segs=8))
+    return float(unary_union(pieces).area)
 
 
 def surface_particles(x, y, radius, centre, drum_radius, alpha=None, wall_clearance=None) -> np.ndarray:
