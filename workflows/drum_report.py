@@ -158,6 +158,8 @@ def main(argv=None) -> int:
     parser.add_argument("--results", type=Path, default=PROJECT_ROOT / "results" / "002_drum")
     parser.add_argument("--readme", type=Path, default=PROJECT_ROOT / "decks" / "README.md")
     parser.add_argument("--preset", default="small", choices=["tiny", "small", "paper"])
+    parser.add_argument("--revision", help="the commit whose decks made the runs, where run.json's "
+                                           "git_revision (the launcher's checkout) is not it")
     args = parser.parse_args(argv)
     runs, rows = {}, []
     for shape in SHAPES:
@@ -167,6 +169,8 @@ def main(argv=None) -> int:
             continue
         analysis, facts = analyse(run)
         record = json.loads((run / "run.json").read_text())
+        if args.revision:
+            record = {**record, "git_revision": args.revision}
         p = product(analysis, facts, record)
         runs[shape] = p
         (args.results / args.preset).mkdir(parents=True, exist_ok=True)
