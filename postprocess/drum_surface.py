@@ -21,14 +21,14 @@ def alpha_shape(points: np.ndarray, alpha: float) -> tuple[float, np.ndarray]:
     return area, boundary
 
 
-def alpha_shape_outline(points: np.ndarray, alpha: float) -> tuple[float, np.ndarray, float]:
-    """(area, boundary vertex indices, boundary length) of the alpha shape of 2-D points."""
+def _alpha_triangles(points: np.ndarray, alpha: float) -> tuple[np.ndarray, np.ndarray]:
+    """The Delaunay triangles (vertex indices) with circumradius below alpha, and their areas."""
     if len(points) < 3:
-        return 0.0, np.arange(len(points)), 0.0
+        return np.zeros((0, 3), int), np.zeros(0)
     try:
         tri = Delaunay(points)
     except QhullError:
-        return 0.0, np.arange(len(points)), 0.0
+        return np.zeros((0, 3), int), np.zeros(0)
     a, b, c = (points[tri.simplices[:, k]] for k in range(3))
     ab = np.linalg.norm(b - a, axis=1)
     bc = np.linalg.norm(c - b, axis=1)
@@ -37,13 +37,20 @@ def alpha_shape_outline(points: np.ndarray, alpha: float) -> tuple[float, np.nda
     with np.errstate(divide="ignore", invalid="ignore"):
         circumradius = ab * bc * ca / (4.0 * area)
     keep = (area > 0) & (circumradius < alpha)
-    kept = tri.simplices[keep]
+    return tri.simplices[keep], area[keep]
+
+
+def alpha_shape_outline(points: np.ndarray, alpha: float) -> tuple[float, np.ndarray, float]:
+    """(area, boundary vertex indices, boundary length) of the alpha shape of 2-D points."""
+    kept, areas = _alpha_triangles(points, alpha)
+    if len(kept) == 0:
+        return 0.0, np.arange(len(points)), 0.0
     edges = np.sort(np.concatenate([kept[:, [0, 1]], kept[:, [1, 2]], kept[:, [2, 0]]]), axis=1)
     unique, counts = np.unique(edges, axis=0, return_counts=True)
     outer = unique[counts == 1]
     boundary = np.unique(outer)
     length = float(np.linalg.norm(points[outer[:, 0]] - points[outer[:, 1]], axis=1).sum())
-    return float(area[keep].sum()), boundary, length
+    return float(areas.sum()), boundary, length
 
 
 def grown_area(points: np.ndarray, alpha: float, radii: np.ndarray) -> float:
@@ -58,22 +65,10 @@ def grown_area(points: np.ndarray, alpha: float, radii: np.ndarray) -> float:
 
     radii = np.asarray(radii, dtype=float)
     pieces = [Point(*p).buffer(r, quad_segs=8) for p, r in zip(points, radii)]
-    if len(points) >= 3:
-        try:
-            tri = Delaunay(points)
-        except QhullError:
-            tri = None
-        if tri is not None:
-            a, b, c = (points[tri.simplices[:, k]] for k in range(3))
-            ab = np.linalg.norm(b - a, axis=1)
-            bc = np.linalg.norm(c - b, axis=1)
-            ca = np.linalg.norm(a - c, axis=1)
-            area = 0.5 * np.abs((b - a)[:, 0] * (c - a)[:, 1] - (b - a)[:, 1] * (c - a)[:, 0])
-            with np.errstate(divide="ignore", invalid="ignore"):
-                keep = (area > 0) & (ab * bc * ca / (4.0 * area) < alpha)
-            triangles = [Polygon(points[s]) for s in tri.simplices[keep]]
-            if triangles:
-                pieces.append(MultiPolygon(triangles).buffer(float(radii.mean()), quad_segs=8))
+    kept, _ = _alpha_triangles(points, alpha)
+    if len(kept):
+        triangles = MultiPolygon([Polygon(points[k]) for k in kept])
+        pieces.append(triangles.buffer(float(radii.mean()), quad_segs=8))
     return float(unary_union(pieces).area)
 
 

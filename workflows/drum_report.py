@@ -30,6 +30,7 @@ from postprocess.io.dump import Trajectory
 from postprocess.io.output import write_atomic, write_json
 from postprocess.plots import drum_avalanches_plot
 from workflows.deck_runner import PROJECT_ROOT
+from workflows.readme_section import replace_section
 
 SHAPES = ("round", "convex", "nonconvex")
 # section 3.1 of the study (seeds/002_18fc46d6015d74b0.txt)
@@ -135,12 +136,7 @@ def markdown(summary: dict) -> str:
 
 
 def write_section(readme: Path, text: str) -> None:
-    body = readme.read_text()
-    if BEGIN in body and END in body:
-        body = body[:body.index(BEGIN)] + text + body[body.index(END) + len(END):]
-    else:
-        body = body.rstrip("\n") + "\n\n" + text + "\n"
-    readme.write_text(body)
+    replace_section(readme, text, BEGIN, END)
 
 
 def write_index(path: Path, rows: list[dict]) -> None:

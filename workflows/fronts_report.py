@@ -27,6 +27,7 @@ from postprocess.io.dump import Trajectory
 from postprocess.io.output import write_json
 from postprocess.registry import ANALYSES
 from workflows.deck_runner import PROJECT_ROOT
+from workflows.readme_section import replace_section
 from workflows.runinfo import recorded_number
 from workflows.sweep_spec import load_spec
 
@@ -230,12 +231,7 @@ def markdown(summary: dict) -> str:
 
 
 def write_section(readme: Path, text: str) -> None:
-    body = readme.read_text()
-    if BEGIN in body and END in body:
-        body = body[:body.index(BEGIN)] + text + body[body.index(END) + len(END):]
-    else:
-        body = body.rstrip("\n") + "\n\n" + text + "\n"
-    readme.write_text(body)
+    replace_section(readme, text, BEGIN, END)
 
 
 def main(argv=None) -> int:
