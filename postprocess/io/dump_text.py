@@ -84,6 +84,10 @@ class _ByteSource:
             expected = int(1.5 * line_bytes * nrows) + 64
             while True:
                 end = parse_lines(self.buf, self.pos, table)
+                # a last row that runs to the end of the buffer may be cut there: accept
+                # it only at the end of the file, else read on and parse the frame again
+                if end is not None and end == len(self.buf) and not self.eof and self._refill():
+                    continue
                 if end is not None:
                     self.lineno += self.buf.count(b"\n", self.pos, end)
                     self.pos = end

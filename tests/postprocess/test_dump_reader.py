@@ -208,3 +208,21 @@ def test_lammps_dumps_with_time_and_units_items(out):
         assert [f.timestep for f in frames] == [0, 10, 20, 30]
         assert [f.time for f in frames] == pytest.approx([0.0, 1e-3, 2e-3, 3e-3], abs=1e-15)
         assert frames[-1].natoms == 20
+
+
+@pytest.mark.parametrize("suffix", [".txt", ".zst"])
+def test_a_chunk_that_ends_inside_a_frames_last_number(tmp_path, suffix, monkeypatch):
+    # LAMMPS ends a row with its last number: a refill that stops inside the last
+    # number of a frame must not end the frame there (it did, in the small drum run:
+    # "frame at step 458240 has more values than its atom count and columns allow")
+    rows = [(k, 1, 0.123456789 * k, -98765.4321 / k) for k in range(1, 40)]
+    first = frame_text(0, rows).replace(" \n", "\n")
+    text = first + frame_text(100, rows).replace(" \n", "\n")
+    path = tmp_path / f"d{suffix}"
+    path.write_bytes(zstandard.ZstdCompressor().compress(text.encode()) if suffix == ".zst" else text.encode())
+    last_number_end = len(first) - 1            # the newline after frame 0's last number
+    for cut in range(last_number_end - 8, last_number_end + 2):
+        monkeypatch.setattr(dump_text, "CHUNK", cut)
+        frames = list(iter_frames(path))
+        assert [f.timestep for f in frames] == [0, 100]
+        np.testing.assert_array_equal(frames[0]["y"], [r[3] for r in rows])
