@@ -8,8 +8,9 @@
   particles in the drum), the mobile set's centre-of-mass height h above
   the drum's lowest point and its speed relative to the drum (Fig. 8), its
   density (particle area over the area of its alpha shape, Fig. 9; ours:
-  the centres' shape grown by the mean radius, joined with each particle's
-  disc, so that a small avalanche cannot exceed 1), and the surface angle of the whole filling,
+  the shape of the centres grown by their mean radius, so that a small
+  avalanche does not read far above 1; non-round particles sit closer than
+  their equivalent discs, up to 1.27 measured), and the surface angle of the whole filling,
   raw and as the 10-frame moving average (postprocess.drum_surface; Fig. 3),
   positive when the surface rises the way the drum turns (counter-clockwise
   for omega > 0: rising to +x).
@@ -153,7 +154,7 @@ class Avalanches(Analysis):
             row["com_height"] = float(np.dot(area, y[mobile]) / area.sum()) - base
             row["speed"] = float(np.hypot(np.dot(area, ux[mobile]), np.dot(area, uy[mobile])) / area.sum())
             shape_area = grown_area(np.column_stack([x[mobile], y[mobile]]),
-                                    self.alpha or 3.0 * float(np.mean(r)), r[mobile])
+                                    self.alpha or 3.0 * float(np.mean(r)), float(np.mean(r[mobile])))
             row["density"] = float(math.pi * np.sum(r[mobile] ** 2) / shape_area)
         if self.drum_radius is not None:
             row["surface_angle"] = self._sense * surface_angle(x, y, r, self.centre, self.drum_radius,
