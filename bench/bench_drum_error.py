@@ -15,7 +15,7 @@ and seeds 2 and 3 of the base setting for the run-to-run scatter. Runs go
 two at a time (--np processes), each on one core.
 Prints wall time (the deck's own, run.json), its ratio to the base run's,
 phi_R and phi_MS (mean +- sd over the counted avalanches) and their change
-from the base run in units of the seeds' scatter of the run means. Results
+from the mean of seeds 1-3 in units of the seeds' scatter of the run means. Results
 also go to out/bench/drum_error.json; the table to --table (default
 results/002_drum/bench_drum_error.txt, quoted by the study-002 report).
 """
@@ -93,12 +93,14 @@ def main(argv=None) -> int:
     if "failed" in base or base["phi_R"] is None:
         print(f"the base run gave no angles: {base}", file=sys.stderr)
         return 1
-    seeds = [r for r in rows if set(r) - {"wall_s", "phi_R", "phi_R_sd", "phi_MS", "phi_MS_sd", "avalanches"}
-             <= {"seed"} and r.get("phi_R") is not None]
+    seeds = [r for r, c in zip(rows, plan) if set(c) <= {"seed"} and r.get("phi_R") is not None]
+    mean_r = statistics.fmean(r["phi_R"] for r in seeds)
+    mean_ms = statistics.fmean(r["phi_MS"] for r in seeds)
     sd_r = statistics.stdev([r["phi_R"] for r in seeds]) if len(seeds) > 1 else None
     sd_ms = statistics.stdev([r["phi_MS"] for r in seeds]) if len(seeds) > 1 else None
     lines = [f"drum, {args.count} non-convex-mixture particles, shortened repose protocol (3 cycles); "
-             f"scatter over seeds 1-3 of the run means: phi_R {_f(sd_r)} deg, phi_MS {_f(sd_ms)} deg",
+             f"seeds 1-3 of the base setting: phi_R {_f(mean_r)} +- {_f(sd_r)} deg, phi_MS {_f(mean_ms)} +- "
+             f"{_f(sd_ms)} deg (mean +- sd of the run means); dR, dMS: a run's mean minus the seeds' mean, in sd",
              f"{'setting':<22}{'wall s':>9}{'x base':>8}{'phi_R':>8}{'+-':>6}{'phi_MS':>8}{'+-':>6}"
              f"{'dR/sd':>7}{'dMS/sd':>8}{'aval':>6}"]
     for change, row in zip(plan, rows):
@@ -106,8 +108,8 @@ def main(argv=None) -> int:
         if "failed" in row:
             lines.append(f"{label:<22} failed: {row['failed']}")
             continue
-        d_r = (row["phi_R"] - base["phi_R"]) / sd_r if sd_r and row["phi_R"] is not None else None
-        d_ms = (row["phi_MS"] - base["phi_MS"]) / sd_ms if sd_ms and row["phi_MS"] is not None else None
+        d_r = (row["phi_R"] - mean_r) / sd_r if sd_r and row["phi_R"] is not None else None
+        d_ms = (row["phi_MS"] - mean_ms) / sd_ms if sd_ms and row["phi_MS"] is not None else None
         lines.append(f"{label:<22}{row['wall_s']:>9.0f}{row['wall_s'] / base['wall_s']:>8.2f}{_f(row['phi_R']):>8}"
                      f"{_f(row['phi_R_sd'], 2):>6}{_f(row['phi_MS']):>8}{_f(row['phi_MS_sd'], 2):>6}"
                      f"{_f(d_r, 2):>7}{_f(d_ms, 2):>8}{row['avalanches']:>6}")

@@ -21,7 +21,9 @@ import csv
 import io
 import json
 import math
+import os
 import sys
+from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 from postprocess.avalanches import Avalanches
@@ -158,12 +160,16 @@ def main(argv=None) -> int:
                                            "git_revision (the launcher's checkout) is not it")
     args = parser.parse_args(argv)
     runs, rows = {}, []
-    for shape in SHAPES:
+    done = [s for s in SHAPES if (args.out / f"{args.preset}_{s}" / "run.json").is_file()]
+    for s in SHAPES:
+        if s not in done:
+            print(f"drum_report: {args.out / f'{args.preset}_{s}'}: not finished, left out", file=sys.stderr)
+    # one process per run: each analysis reads ~10,000 frames
+    with ProcessPoolExecutor(max_workers=max(1, min(len(done), os.cpu_count() or 1))) as pool:
+        analysed = dict(zip(done, pool.map(analyse, [args.out / f"{args.preset}_{s}" for s in done])))
+    for shape in done:
         run = args.out / f"{args.preset}_{shape}"
-        if not (run / "run.json").is_file():
-            print(f"drum_report: {run}: not finished, left out", file=sys.stderr)
-            continue
-        analysis, facts = analyse(run)
+        analysis, facts = analysed[shape]
         record = json.loads((run / "run.json").read_text())
         if args.revision:
             record = {**record, "git_revision": args.revision}
