@@ -63,7 +63,8 @@ def bump_height(disc_radius: float, spacing: float) -> float:
     return disc_radius - math.sqrt(max(disc_radius ** 2 - 0.25 * spacing ** 2, 0.0))
 
 
-def _outline_points(ring: np.ndarray, spacing: float) -> np.ndarray:
+def outline_points(ring: np.ndarray, spacing: float) -> np.ndarray:
+    """Points along a closed polygon, its corners among them, no farther apart than ``spacing``."""
     points = []
     for a, b in zip(ring, np.roll(ring, -1, axis=0)):
         pieces = max(1, math.ceil(np.hypot(*(b - a)) / spacing - 1e-9))
@@ -144,7 +145,7 @@ def fill_polygon(corners: np.ndarray, disc_radius: float, spacing: float, densit
                          f"radius {disc_radius:g}: its inset outline vanishes")
     # a neck narrower than 2 r splits the inset; each lobe gets its own outline
     parts = list(inset.geoms) if inset.geom_type == "MultiPolygon" else [inset]
-    outline = np.concatenate([_outline_points(np.asarray(part.exterior.coords)[:-1], spacing)
+    outline = np.concatenate([outline_points(np.asarray(part.exterior.coords)[:-1], spacing)
                               for part in parts])
     mass, centroid, inertia = body_properties(corners, density)
     try:

@@ -39,7 +39,8 @@ from pathlib import Path
 
 import numpy as np
 
-from workflows.drum_clumps import Clump, bump_height, fill_polygon
+from postprocess.io.output import write_atomic
+from workflows.drum_clumps import Clump, bump_height, fill_polygon, outline_points
 from workflows.drum_shapes import (CONVEX_COUNT, MEAN_RADIUS, NONCONVEX_COUNT, SHAPE_SETS,
                                    ParticleSets, particle_sets, polygon_area, polygon_moments)
 
@@ -99,12 +100,7 @@ def wall_discs(drum_radius: float, sides: int, disc_radius: float, spacing: floa
     # centres on the polygon whose edges lie disc_radius outside the faces
     outer = drum_radius + disc_radius / math.cos(math.pi / sides)
     t = 2.0 * math.pi * np.arange(sides) / sides
-    corners = outer * np.column_stack([np.cos(t), np.sin(t)])
-    points = []
-    for a, b in zip(corners, np.roll(corners, -1, axis=0)):
-        pieces = max(1, math.ceil(np.hypot(*(b - a)) / spacing - 1e-9))
-        points.append(a + (np.arange(pieces)[:, None] / pieces) * (b - a))
-    return np.concatenate(points)
+    return outline_points(outer * np.column_stack([np.cos(t), np.sin(t)]), spacing)
 
 
 def build(shapes: str, count: int, drum_radius: float, disc_radius: float, spacing: float,
@@ -197,7 +193,7 @@ def write(out: Path, built: dict, args) -> dict:
     # the smallest mass a contact can meet: a body's own, or I / d^2 for a push at its
     # farthest disc (a thin body turns before it moves: its damping and spring act on that)
     effective = []
-    for poly, shift, clump, area in zip(built["polygons"], built["offsets"], built["clumps"], areas):
+    for clump, area in zip(built["clumps"], areas):
         mass = args.density * area
         if clump is None:
             effective.append(0.5 * mass)        # a disc: I / r^2 = m / 2
@@ -236,9 +232,7 @@ def write(out: Path, built: dict, args) -> dict:
 
 
 def _atomic_text(path: Path, text: str) -> None:
-    tmp = path.with_name(path.name + ".part")
-    tmp.write_text(text)
-    tmp.replace(path)
+    write_atomic(path, text.encode())
 
 
 def parse_args(argv=None):
