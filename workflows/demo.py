@@ -26,33 +26,14 @@ import sys
 import time
 from pathlib import Path
 
-import numpy as np
-
-from postprocess.io.dump import iter_frames, read_last
-from postprocess.io.forcefile import read_force_file
-from postprocess.impact import Impact
+from postprocess.io.dump import read_last
 from postprocess.io.output import write_json
 from postprocess.plots import deposit_plan, force_time
-from postprocess.runout import Runout
+from workflows.chute_metrics import chute_metrics
 from workflows.deck_runner import DeckError, run_deck
 from workflows.runinfo import recorded_number
 
 DECK = "decks/chute.in"
-# the bed geometry of decks/include/chute_bed.in (study 001, section 3.2)
-INCLINE, TRANSITION = 1.56, 0.37
-
-
-def bed_end_of_transition_x(angle_deg: float) -> float:
-    """x of the lower tangent point, where the horizontal run-out starts."""
-    theta = math.radians(angle_deg)
-    radius = TRANSITION / theta
-    return INCLINE * math.cos(theta) + radius * math.sin(theta)
-
-
-def dam_normal(angle_deg: float) -> tuple[float, float, float]:
-    """Unit normal of the dam's front face, pointing down-slope (the dam stands normal to the bed)."""
-    theta = math.radians(angle_deg)
-    return (math.cos(theta), 0.0, -math.sin(theta))
 
 
 def dam_footprint(record: dict) -> tuple:
@@ -82,33 +63,18 @@ def variable_value(record: dict, name: str) -> str:
 def summarise(run_dir: Path, out: Path) -> dict:
     record = json.loads((run_dir / "run.json").read_text())
     angle, density, dt = (recorded_number(record, n) for n in ("angle", "cs_density", "dt"))
-
-    impact = Impact(normal=dam_normal(angle)).run([read_force_file(run_dir / "forces.txt")])
-    dam = impact.results.obstacles["forces"]
-    force_time({"dam": dam}, out / "dam_force.png", force_unit="N", time_unit="s")
-
-    runout = Runout(flow_axis="x", vertical_axis="z", density=density, dt=dt)
-    runout.run(iter_frames(run_dir / "dump.flow"))
-    deposit = read_last(run_dir / "dump.deposit")
-    deposit_plan(deposit, out / "deposit_map.png", length_unit="m", obstacles=[dam_footprint(record)])
-    y = deposit["y"]
+    metrics = chute_metrics(run_dir, angle, density, dt)
+    force_time({"dam": metrics.pop("_dam_series")}, out / "dam_force.png", force_unit="N", time_unit="s")
+    metrics.pop("atoms_deposit")
+    deposit_plan(read_last(run_dir / "dump.deposit"), out / "deposit_map.png", length_unit="m",
+                 obstacles=[dam_footprint(record)])
     snapshots = collect_snapshots(run_dir, out / "snapshots", dt)
-    x_runout_start = bed_end_of_transition_x(angle)
     return {
         "deck": DECK,
         "variables": {k: variable_value(record, k) for k in ("preset", "angle", "cs", "dam", "nballs", "dt")},
         "ranks": record.get("nprocs"),
         "run_wall_s": record.get("wall_s"),
-        "peak_normal_force_N": dam["peak_normal"],
-        "time_of_peak_s": dam["time_of_peak"],
-        "peak_shear_force_N": dam["peak_shear"],
-        "impulse_normal_Ns": dam["impulse_normal"],
-        "runout_front_x_m": runout.results.front,
-        "runout_past_transition_m": runout.results.front - x_runout_start,
-        "centre_of_mass_travel_m": runout.results.L_cm,
-        "centre_of_mass_drop_m": runout.results.H_cm,
-        "mu_global": runout.results.mu_global,
-        "deposit_width_m": float(np.percentile(y, 99) - np.percentile(y, 1)),
+        **metrics,
         "snapshots": [str(p) for p in snapshots],
     }
 

@@ -1,0 +1,198 @@
+"""Run decks/liggghts/chute.liggghts: meshes, start file, LIGGGHTS, run.json.
+
+    python -m workflows.liggghts_run -var start_in START.data -var out DIR
+                                     [-var preset tiny|small|paper] [-var dam 1]
+                                     [-var angle 40] [-var NAME VALUE ...]
+
+START.data is a settled fill written by decks/chute.in (``-var settle_only 1
+-var start_out START.data``). The runner checks the arguments, writes the
+chute's STL meshes into DIR/meshes (``workflows.chute_mesh``, same angle and
+dam), copies the start file into DIR/start.data with the deck's three atom
+types (LIGGGHTS 3.8's read_data cannot add types later), runs ``liggghts``
+serially from the project root and writes DIR/run.json: the deck, preset,
+variables (the command line's and the deck's derived values.txt), engine
+version, git revision, ranks and wall time, in decks/chute.in's layout.
+
+Exit 0 on success, 1 when LIGGGHTS fails (its log tail is printed), 2 on bad
+arguments, 3 when ``liggghts`` is missing (``make liggghts`` installs it).
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import shutil
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+from postprocess.io.output import write_atomic, write_json
+from workflows.chute_mesh import write_meshes
+
+PROJECT_ROOT = Path(__file__).resolve().parent.parent
+DECK = "decks/liggghts/chute.liggghts"
+PRESETS = ("tiny", "small", "paper")
+# mesh types of the deck: 1 balls, 2 bed and dam, 3 side, back and end walls
+ATOM_TYPES = 3
+_TYPES_LINE = re.compile(rb"^(\s*)(\d+)(\s+atom types\s*)$", re.MULTILINE)
+
+
+class RunError(RuntimeError):
+    """Bad input or a failed run; carries the exit code."""
+
+    def __init__(self, message: str, code: int):
+        super().__init__(message)
+        self.code = code
+
+
+def liggghts_executable() -> str:
+    found = shutil.which("liggghts")
+    if not found:
+        raise RunError("liggghts is not installed: run `make liggghts` (apt-get install -y liggghts)", 3)
+    return found
+
+
+def parse_vars(argv: list[str]) -> dict[str, str]:
+    """``-var NAME VALUE`` pairs, in order; anything else is an error."""
+    variables, i = {}, 0
+    while i < len(argv):
+        if argv[i] != "-var" or i + 2 >= len(argv):
+            raise RunError(f"expected '-var NAME VALUE', got {' '.join(argv[i:i + 3])!r}", 2)
+        variables[argv[i + 1]] = argv[i + 2]
+        i += 3
+    return variables
+
+
+def _number(variables: dict, name: str, default: float) -> float:
+    text = variables.get(name, str(default))
+    try:
+        return float(text)
+    except ValueError:
+        raise RunError(f"-var {name} must be a number, got {text!r}", 2) from None
+
+
+def check(variables: dict) -> dict:
+    """The deck's own checks, made before any file is written, with the same messages."""
+    for required in ("start_in", "out"):
+        if required not in variables:
+            raise RunError(f"-var {required} is required", 2)
+    preset = variables.setdefault("preset", "paper")
+    if preset not in PRESETS:
+        raise RunError(f"chute.liggghts: -var preset must be tiny, small or paper, got {preset}", 2)
+    angle = _number(variables, "angle", 40)
+    if not 0 < angle < 90:
+        raise RunError(f"chute.liggghts: -var angle must be between 0 and 90 degrees, got {variables['angle']}", 2)
+    dam = variables.get("dam", "0")
+    if dam not in ("0", "1"):
+        raise RunError(f"chute.liggghts: -var dam must be 0 or 1, got {dam}", 2)
+    if _number(variables, "dam_thick", 0.05) <= 0:
+        raise RunError(f"chute.liggghts: -var dam_thick must be > 0, got {variables['dam_thick']}", 2)
+    if not Path(variables["start_in"]).is_file():
+        raise RunError(f"chute.liggghts: -var start_in {variables['start_in']}: no such file", 2)
+    return variables
+
+
+def start_with_types(source: Path, target: Path, types: int = ATOM_TYPES) -> int:
+    """Copy a LAMMPS data file with its "N atom types" header raised to ``types``; returns its atom count."""
+    data = Path(source).read_bytes()
+    match = _TYPES_LINE.search(data)
+    if match is None:
+        raise RunError(f"{source}: no 'atom types' line: not a LAMMPS data file", 2)
+    if int(match.group(2)) > types:
+        raise RunError(f"{source}: {match.group(2)} atom types; the deck's balls are type 1 of {types}", 2)
+    atoms = re.search(rb"^\s*(\d+)\s+atoms\s*$", data, re.MULTILINE)
+    if atoms is None:
+        raise RunError(f"{source}: no 'atoms' line: not a LAMMPS data file", 2)
+    data = data[:match.start(2)] + str(types).encode() + data[match.end(2):]
+    write_atomic(target, data)
+    return int(atoms.group(1))
+
+
+def engine_version(output: str) -> str:
+    m = re.search(r"LIGGGHTS \(Version ([^,)]+)", output)
+    return m.group(1).strip() if m else "unknown"
+
+
+def read_values(path: Path) -> dict[str, str]:
+    """values.txt of the deck: one "name value" line each."""
+    if not path.is_file():
+        return {}
+    pairs = (line.split(None, 1) for line in path.read_text().splitlines() if line.strip())
+    return {p[0]: p[1].strip() for p in pairs if len(p) == 2}
+
+
+def git_revision() -> str:
+    try:
+        return subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=PROJECT_ROOT, text=True,
+                              capture_output=True, check=True).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown"
+
+
+def run(variables: dict, timeout: float = 7200) -> Path:
+    """Check, prepare and run the deck; returns the output folder."""
+    variables = check(dict(variables))
+    exe = liggghts_executable()
+    out = Path(variables["out"]).resolve()
+    out.mkdir(parents=True, exist_ok=True)
+    for stale in ("run.json", "values.txt", "forces.txt", "dump.flow", "dump.deposit"):
+        (out / stale).unlink(missing_ok=True)
+    dam_thick = _number(variables, "dam_thick", 0.05) if variables.get("dam", "0") == "1" else None
+    write_meshes(out / "meshes", _number(variables, "angle", 40), dam_thick, 5e-5, 0.05)
+    atoms = start_with_types(Path(variables["start_in"]), out / "start.data")
+    deck_vars = {**variables, "out": str(out), "meshes": str(out / "meshes"), "start_in": str(out / "start.data")}
+    # (not -screen none: LIGGGHTS 3.8's mesh reader writes to the screen unchecked and crashes)
+    cmd = [exe, "-in", DECK]
+    for name, value in deck_vars.items():
+        cmd += ["-var", name, str(value)]
+    start = time.perf_counter()
+    try:
+        proc = subprocess.run(cmd, cwd=PROJECT_ROOT, capture_output=True, text=True, timeout=timeout,
+                              env=dict(os.environ, OMP_NUM_THREADS="1"))
+    except subprocess.TimeoutExpired:
+        raise RunError(f"liggghts ran past {timeout:.0f} s", 1) from None
+    wall = time.perf_counter() - start
+    log = out / "log.liggghts"
+    text = proc.stdout + proc.stderr + (log.read_text(errors="replace") if log.is_file() else "")
+    # LIGGGHTS can exit 0 after an error on a rank; an ERROR line is a failure either way
+    if proc.returncode != 0 or re.search(r"^ERROR", text, re.MULTILINE):
+        tail = "\n".join(line for line in text.splitlines()[-15:])
+        raise RunError(f"{DECK} failed (exit {proc.returncode}):\n{tail}", 1)
+    values = read_values(out / "values.txt")
+    record = {
+        "deck": "chute_liggghts",
+        "engine": "liggghts",
+        "preset": variables["preset"],
+        "out": str(out),
+        "variables": {**deck_vars, **values, "start_source": str(Path(variables["start_in"]).resolve()),
+                      "start_atoms": str(atoms)},
+        "liggghts_version": engine_version(text),
+        "git_revision": git_revision(),
+        "nprocs": 1,
+        "wall_s": wall,
+        "finished": time.strftime("%Y-%m-%dT%H:%M:%S%z"),
+    }
+    write_json(out / "run.json", record, sort_keys=True)
+    return out
+
+
+def main(argv=None) -> int:
+    argv = sys.argv[1:] if argv is None else argv
+    if not argv or argv[0] in ("-h", "--help"):
+        print(__doc__)
+        return 0 if argv else 2
+    try:
+        out = run(parse_vars(argv))
+    except RunError as error:
+        print(f"liggghts_run: {error}", file=sys.stderr)
+        return error.code
+    except ValueError as error:
+        print(f"liggghts_run: {error}", file=sys.stderr)
+        return 2
+    print(f"liggghts_run: {DECK} finished; outputs in {out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
