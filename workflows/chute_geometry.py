@@ -1,6 +1,6 @@
 """The study-001 chute's geometry, read from the LAMMPS include files that define it.
 
-``decks/include/chute_bed.in`` (incline, transition, run-out, width) and
+``decks/include/chute_profile.in`` (incline, transition, run-out, width) and
 ``decks/include/chute_dam.in`` (the dam block) are the single source: this
 module reads their ``variable NAME equal NUMBER`` lines, so the STL meshes of
 the LIGGGHTS decks (``workflows/chute_mesh.py``) and the demo's plots cannot
@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 
 PROJECT_ROOT = Path(__file__).resolve().parent.parent
-BED_INCLUDE = PROJECT_ROOT / "decks/include/chute_bed.in"
+BED_INCLUDE = PROJECT_ROOT / "decks/include/chute_profile.in"
 DAM_INCLUDE = PROJECT_ROOT / "decks/include/chute_dam.in"
 
 _NUMBER_VARIABLE = re.compile(r"^\s*variable\s+(\w+)\s+equal\s+([-+0-9.eE]+)\s*(#.*)?$")

@@ -198,7 +198,7 @@ def write_meshes(out: Path, angle: float, dam_thick: float | None, arc_tolerance
         "max_facet": max_facet, "arc_facets": arc_facets(geometry.radius, geometry.theta, arc_tolerance),
         "bed_max_deviation": largest_bed_deviation(geometry, meshes["bed"]),
         "facets": {name: len(t) for name, t in meshes.items()},
-        "source": ["decks/include/chute_bed.in", "decks/include/chute_dam.in"],
+        "source": ["decks/include/chute_profile.in", "decks/include/chute_dam.in"],
     }
     write_json(out / "meshes.json", info)
     return info
