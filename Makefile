@@ -10,7 +10,7 @@ FASTPARSE := postprocess/io/_native/libgafastparse.so
 
 SWEEP   ?= workflows/sweeps/bidisperse_coarse.toml
 
-.PHONY: setup plugins test demo validate bench bench-scenes sweep study000 study002 scorecard clean
+.PHONY: setup plugins liggghts test demo validate bench bench-scenes sweep study000 study002 crosscheck scorecard clean
 
 setup: $(STAMP) plugins
 
@@ -30,7 +30,17 @@ plugins: $(STAMP) $(FASTPARSE)
 $(FASTPARSE): postprocess/io/_native/fastparse.cpp
 	g++ -std=c++17 -O3 -fPIC -shared -pthread -o $@.tmp $< && mv $@.tmp $@
 
-test: setup
+# LIGGGHTS-PUBLIC 3.8, the second engine (Debian package; we run as root)
+liggghts:
+	@command -v liggghts >/dev/null 2>&1 || { \
+	  echo "make liggghts: installing the Debian package liggghts ..."; \
+	  export DEBIAN_FRONTEND=noninteractive; \
+	  apt-get install -y -q liggghts >/dev/null 2>&1 || \
+	  { apt-get update -q >/dev/null 2>&1 && apt-get install -y -q liggghts >/dev/null 2>&1; } || \
+	  { echo "make liggghts: could not install liggghts (apt-get install -y liggghts failed; it needs root and a Debian package mirror)" >&2; exit 1; }; \
+	  command -v liggghts >/dev/null 2>&1 || { echo "make liggghts: liggghts is still not on PATH after the install" >&2; exit 1; }; }
+
+test: setup liggghts
 	$(VENV)/bin/pytest -q
 
 # the main job: the study-001 chute with its dam (small preset), into out/demo/
@@ -74,6 +84,14 @@ study002: setup
 	  xargs -r -P $(NP) -I{} $(VENV)/bin/lmp -in decks/drum.in -var preset $(DRUM_PRESET) \
 	    -var shapes {} -var out out/drum/$(DRUM_PRESET)_{} -log none -screen none
 	$(VPY) -m workflows.drum_report --preset $(DRUM_PRESET)
+
+# LAMMPS against LIGGGHTS on the study-001 chute with its dam, from the same
+# settled fills (out/crosscheck/table.md, .json); finished runs are kept
+PRESET ?= small
+SEEDS  ?= 1,2,3
+CROSSCHECK_OUT ?= out/crosscheck
+crosscheck: setup liggghts
+	$(VPY) -m workflows.crosscheck --preset $(PRESET) --seeds $(SEEDS) --jobs $(NP) --out $(CROSSCHECK_OUT)
 
 # every published claim beside the committed products under results/ (out/scorecard.md, .json)
 scorecard: setup
