@@ -26,7 +26,8 @@ against the seed-to-seed scatter: d = mean(B) - mean(A), s = sqrt((sd_A^2 +
 sd_B^2) / 2) (the pooled scatter of one run), z = d / (s sqrt(2 / n)) (the
 difference in standard errors of the difference of two means of n seeds).
 |z| > 2 is printed "beyond scatter". Writes OUT/table.md and OUT/table.json;
-finished runs are kept (their run.json), ``--fresh`` redoes them.
+finished runs are kept (their run.json), ``--fresh`` redoes them. The runs
+read a copy of decks/ taken at the start (OUT/deck_snapshot), as sweeps do.
 
 Exit 0 when the table is written, 1 when a run fails, 2 on bad arguments,
 3 when liggghts is missing (``make liggghts``).
@@ -46,7 +47,7 @@ from pathlib import Path
 from postprocess.io.output import write_atomic, write_json
 from workflows import liggghts_run
 from workflows.chute_metrics import chute_metrics, loop_rate
-from workflows.deck_runner import DeckError, run_deck
+from workflows.deck_runner import DeckError, run_deck, snapshot_decks
 from workflows.runinfo import recorded_number
 
 DECK = "decks/chute.in"
@@ -88,26 +89,26 @@ def _done(folder: Path) -> bool:
     return (folder / "run.json").is_file()
 
 
-def settle(out: Path, preset: str, seed: int, fresh: bool, timeout: float) -> Path:
+def settle(out: Path, root: Path, preset: str, seed: int, fresh: bool, timeout: float) -> Path:
     folder = out / f"seed_{seed}"
     start = folder / "start.data"
     if fresh or not (start.is_file() and _done(folder / "settle")):
         folder.mkdir(parents=True, exist_ok=True)
         run_deck(DECK, folder / "settle", {"preset": preset, "dam": 1, "seed": seed, "settle_only": 1,
-                                           "start_out": start}, timeout=timeout)
+                                           "start_out": start}, timeout=timeout, root=root)
     return start
 
 
-def flow(out: Path, preset: str, seed: int, engine: str, fresh: bool, timeout: float) -> Path:
+def flow(out: Path, root: Path, preset: str, seed: int, engine: str, fresh: bool, timeout: float) -> Path:
     folder = out / f"seed_{seed}" / engine
     if _done(folder) and not fresh:
         return folder
     start = out / f"seed_{seed}" / "start.data"
     common = {"preset": preset, "dam": 1, "start_in": start}
     if engine == "lammps":
-        run_deck(DECK, folder, {**common, **LAMMPS_LAW}, timeout=timeout)
+        run_deck(DECK, folder, {**common, **LAMMPS_LAW}, timeout=timeout, root=root)
     elif engine == "lammps_deck":
-        run_deck(DECK, folder, {**common, **DECK_LAW}, timeout=timeout)
+        run_deck(DECK, folder, {**common, **DECK_LAW}, timeout=timeout, root=root)
     else:
         # the LAMMPS run's time step and neighbour settings, so that both integrate alike
         lammps = json.loads((out / f"seed_{seed}" / "lammps" / "run.json").read_text())
@@ -116,7 +117,7 @@ def flow(out: Path, preset: str, seed: int, engine: str, fresh: bool, timeout: f
                                                                   "force_dt", "frame_dt", "skin", "binsize",
                                                                   "t_flow")}
         liggghts_run.run({**{k: str(v) for k, v in common.items()}, **shared, "out": str(folder)},
-                         timeout=timeout)
+                         timeout=timeout, root=root)
         dt_lammps = recorded_number(lammps, "dt")
         dt_liggghts = recorded_number(json.loads((folder / "run.json").read_text()), "dt")
         if not math.isclose(dt_lammps, dt_liggghts, rel_tol=1e-9):
@@ -237,14 +238,17 @@ def main(argv=None) -> int:
     if args.fresh:
         for seed in args.seeds:
             shutil.rmtree(out / f"seed_{seed}", ignore_errors=True)
+    # the runs read a copy of decks/ taken now: editing a deck meanwhile does not reach them
+    root = snapshot_decks(out)
     try:
         with ThreadPoolExecutor(args.jobs) as pool:
             starts = dict(zip(args.seeds, pool.map(
-                lambda s: settle(out, args.preset, s, args.fresh, args.timeout), args.seeds)))
+                lambda s: settle(out, root, args.preset, s, args.fresh, args.timeout), args.seeds)))
             # LIGGGHTS takes the LAMMPS run's dt and neighbour settings: LAMMPS first, per seed
             first = [(s, e) for s in args.seeds for e in ("lammps", "lammps_deck")]
-            list(pool.map(lambda se: flow(out, args.preset, se[0], se[1], args.fresh, args.timeout), first))
-            list(pool.map(lambda s: flow(out, args.preset, s, "liggghts", args.fresh, args.timeout), args.seeds))
+            list(pool.map(lambda se: flow(out, root, args.preset, se[0], se[1], args.fresh, args.timeout), first))
+            list(pool.map(lambda s: flow(out, root, args.preset, s, "liggghts", args.fresh, args.timeout),
+                          args.seeds))
         per_engine = {e: [measure(out / f"seed_{s}" / e, starts[s]) for s in args.seeds] for e in ENGINES}
     except (DeckError, liggghts_run.RunError, CrosscheckError) as error:
         print(f"crosscheck: {error}", file=sys.stderr)

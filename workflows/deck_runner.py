@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import json
 import os
+import shutil
 import subprocess
 from dataclasses import dataclass
 from pathlib import Path
@@ -60,3 +61,14 @@ def run_deck(deck: str | Path, out: str | Path, variables: dict | None = None,
     if check and proc.returncode != 0:
         raise DeckError(str(deck), proc.returncode, output)
     return DeckRun(out=out, output=output)
+
+
+def snapshot_decks(out: Path) -> Path:
+    """A fresh copy of decks/ under OUT/deck_snapshot, for runs that must not see later edits:
+    LAMMPS and LIGGGHTS read include files when they reach them, not at the start."""
+    root, tmp = out / "deck_snapshot", out / ".deck_snapshot.tmp"
+    shutil.rmtree(tmp, ignore_errors=True)
+    shutil.copytree(PROJECT_ROOT / "decks", tmp / "decks")
+    shutil.rmtree(root, ignore_errors=True)
+    os.replace(tmp, root)
+    return root

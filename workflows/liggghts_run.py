@@ -130,8 +130,9 @@ def git_revision() -> str:
         return "unknown"
 
 
-def run(variables: dict, timeout: float = 7200) -> Path:
-    """Check, prepare and run the deck; returns the output folder."""
+def run(variables: dict, timeout: float = 7200, root: Path = PROJECT_ROOT) -> Path:
+    """Check, prepare and run the deck from ``root`` (the project, or a copy of its decks/);
+    returns the output folder."""
     variables = check(dict(variables))
     exe = liggghts_executable()
     out = Path(variables["out"]).resolve()
@@ -148,7 +149,7 @@ def run(variables: dict, timeout: float = 7200) -> Path:
         cmd += ["-var", name, str(value)]
     start = time.perf_counter()
     try:
-        proc = subprocess.run(cmd, cwd=PROJECT_ROOT, capture_output=True, text=True, timeout=timeout,
+        proc = subprocess.run(cmd, cwd=root, capture_output=True, text=True, timeout=timeout,
                               env=dict(os.environ, OMP_NUM_THREADS="1"))
     except subprocess.TimeoutExpired:
         raise RunError(f"liggghts ran past {timeout:.0f} s", 1) from None

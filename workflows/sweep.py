@@ -40,7 +40,7 @@ from pathlib import Path
 
 from postprocess.io.output import write_atomic, write_csv, write_json
 from postprocess.registry import ANALYSES
-from workflows.deck_runner import PROJECT_ROOT, DeckError, run_deck
+from workflows.deck_runner import PROJECT_ROOT, DeckError, run_deck, snapshot_decks
 from workflows.sweep_spec import AnalysisSpec, Spec, SpecError, load_spec
 
 __all__ = ["Spec", "SpecError", "analyse_run", "load_spec", "main", "run_point", "run_sweep"]
@@ -74,16 +74,6 @@ def _files(run_dir: Path, pattern) -> list[Path]:
     if not files:
         raise FileNotFoundError(f"{run_dir}: no files match '{pattern}'")
     return files
-
-
-def snapshot_decks(out: Path) -> Path:
-    """A fresh copy of decks/ under OUT/deck_snapshot; the runs of this sweep run from it."""
-    root, tmp = out / "deck_snapshot", out / ".deck_snapshot.tmp"
-    shutil.rmtree(tmp, ignore_errors=True)
-    shutil.copytree(PROJECT_ROOT / "decks", tmp / "decks")
-    shutil.rmtree(root, ignore_errors=True)
-    os.replace(tmp, root)
-    return root
 
 
 def run_point(deck: str, preset: str, point: dict, run_dir: str, analyses: list[AnalysisSpec], key: str,
