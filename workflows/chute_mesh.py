@@ -1,6 +1,6 @@
 """ASCII STL meshes of the study-001 chute for the LIGGGHTS decks (decks/liggghts/).
 
-    python -m workflows.chute_mesh --angle 40 [--dam-thick 0.05] [--arc-tolerance 5e-5]
+    python -m workflows.chute_mesh --angle 40 [--dam-thick 0.05] [--arc-tolerance 1e-6]
                                    [--max-facet 0.05] --out DIR
 
 writes into DIR: ``bed.stl`` (incline, cylindrical transition, run-out),
@@ -16,9 +16,11 @@ Geometry comes from decks/include/chute_bed.in and chute_dam.in
 Resolution: the incline and the run-out are planes, cut into facets no longer
 than ``max_facet`` along the flow and across it (LIGGGHTS bins each triangle;
 metre-long slivers slow its wall search). The transition's arc is cut into
-chords whose sagitta R (1 - cos(dphi / 2)) is at most ``arc_tolerance``; a
-chord lies above the arc, so a ball on the mesh rides at most that much higher
-than on the LAMMPS cylinder.
+chords whose sagitta R (1 - cos(dphi / 2)) is at most ``arc_tolerance``
+(default 1e-6 m, 180 chords at 40 deg); a chord lies above the arc, so a ball
+on the mesh rides at most that much higher than on the LAMMPS cylinder. The
+default is finer than the geometry needs because each chord vertex is a small
+impact for a ball rolling over it (workflows/liggghts_run.py, ARC_TOLERANCE).
 
 Orientation: every facet's normal (right-hand rule on its vertex order, and
 the written ``facet normal``) points into the flow domain; the dam's points
@@ -89,7 +91,7 @@ def _oriented(triangles: list, inward: np.ndarray) -> list:
     return out
 
 
-def chute_meshes(geometry: ChuteGeometry, dam_thick: float | None, arc_tolerance: float = 5e-5,
+def chute_meshes(geometry: ChuteGeometry, dam_thick: float | None, arc_tolerance: float = 1e-6,
                  max_facet: float = 0.05) -> dict[str, list]:
     """Triangles (vertex triples) of each mesh; ``dam`` only when dam_thick is given."""
     if arc_tolerance <= 0 or max_facet <= 0:
@@ -209,8 +211,8 @@ def main(argv=None) -> int:
     parser.add_argument("--angle", type=float, default=40.0, help="incline angle [deg] (default 40)")
     parser.add_argument("--dam-thick", type=float, default=None,
                         help="write dam.stl, the dam this thick along the flow [m]")
-    parser.add_argument("--arc-tolerance", type=float, default=5e-5,
-                        help="largest sagitta of the transition's chords [m] (default 5e-5)")
+    parser.add_argument("--arc-tolerance", type=float, default=1e-6,
+                        help="largest sagitta of the transition's chords [m] (default 1e-6)")
     parser.add_argument("--max-facet", type=float, default=0.05,
                         help="largest facet edge on the planes [m] (default 0.05)")
     parser.add_argument("--out", type=Path, required=True)

@@ -2,12 +2,14 @@
 
     python -m workflows.liggghts_run -var start_in START.data -var out DIR
                                      [-var preset tiny|small|paper] [-var dam 1]
-                                     [-var angle 40] [-var NAME VALUE ...]
+                                     [-var angle 40] [-var arc_tolerance 1e-6]
+                                     [-var NAME VALUE ...]
 
 START.data is a settled fill written by decks/chute.in (``-var settle_only 1
 -var start_out START.data``). The runner checks the arguments, writes the
 chute's STL meshes into DIR/meshes (``workflows.chute_mesh``, same angle and
-dam), copies the start file into DIR/start.data with the deck's three atom
+dam; ``arc_tolerance`` [m] the largest sagitta of the transition's chords,
+default 1e-6), copies the start file into DIR/start.data with the deck's three atom
 types (LIGGGHTS 3.8's read_data cannot add types later), runs ``liggghts``
 serially from the project root and writes DIR/run.json: the deck, preset,
 variables (the command line's and the deck's derived values.txt), engine
@@ -35,6 +37,12 @@ DECK = "decks/liggghts/chute.liggghts"
 PRESETS = ("tiny", "small", "paper")
 # mesh types of the deck: 1 balls, 2 bed and dam, 3 side, back and end walls
 ATOM_TYPES = 3
+# largest sagitta of the transition's chords [m]: a ball crossing a chord vertex
+# meets the next facet at the chord angle and loses energy to that small impact
+# (the loss per pass falls as 1/chords); at 5e-5 m (26 chords at 40 deg) a
+# ball rolling over the transition came out 0.25 % slower than on the LAMMPS
+# cylinder, at 1e-6 m (180 chords) 0.02 % (decks/README.md, "Second engine")
+ARC_TOLERANCE = 1e-6
 _TYPES_LINE = re.compile(rb"^(\s*)(\d+)(\s+atom types\s*)$", re.MULTILINE)
 
 
@@ -88,6 +96,8 @@ def check(variables: dict) -> dict:
         raise RunError(f"chute.liggghts: -var dam must be 0 or 1, got {dam}", 2)
     if _number(variables, "dam_thick", 0.05) <= 0:
         raise RunError(f"chute.liggghts: -var dam_thick must be > 0, got {variables['dam_thick']}", 2)
+    if _number(variables, "arc_tolerance", ARC_TOLERANCE) <= 0:
+        raise RunError(f"chute.liggghts: -var arc_tolerance must be > 0, got {variables['arc_tolerance']}", 2)
     if not Path(variables["start_in"]).is_file():
         raise RunError(f"chute.liggghts: -var start_in {variables['start_in']}: no such file", 2)
     return variables
@@ -140,7 +150,8 @@ def run(variables: dict, timeout: float = 7200, root: Path = PROJECT_ROOT) -> Pa
     for stale in ("run.json", "values.txt", "forces.txt", "dump.flow", "dump.deposit"):
         (out / stale).unlink(missing_ok=True)
     dam_thick = _number(variables, "dam_thick", 0.05) if variables.get("dam", "0") == "1" else None
-    write_meshes(out / "meshes", _number(variables, "angle", 40), dam_thick, 5e-5, 0.05)
+    write_meshes(out / "meshes", _number(variables, "angle", 40), dam_thick,
+                 _number(variables, "arc_tolerance", ARC_TOLERANCE), 0.05)
     atoms = start_with_types(Path(variables["start_in"]), out / "start.data")
     deck_vars = {**variables, "out": str(out), "meshes": str(out / "meshes"), "start_in": str(out / "start.data")}
     # (not -screen none: LIGGGHTS 3.8's mesh reader writes to the screen unchecked and crashes)

@@ -33,7 +33,7 @@ def _edges(triangles):
     return [(_key(a), _key(b)) for t in triangles for a, b in ((t[0], t[1]), (t[1], t[2]), (t[2], t[0]))]
 
 
-@pytest.mark.parametrize("tolerance", [1e-4, 5e-5, 1e-5])
+@pytest.mark.parametrize("tolerance", [1e-4, 5e-5, 1e-5, 1e-6])
 def test_bed_lies_within_its_arc_tolerance_of_the_analytic_bed(geometry, tolerance):
     bed = chute_meshes(geometry, None, arc_tolerance=tolerance)["bed"]
     worst = largest_bed_deviation(geometry, bed)
@@ -101,7 +101,7 @@ def test_container_has_no_gap_between_bed_and_walls(geometry, meshes):
     # the bed's whole boundary (its sides, top and last edges) is made of wall edges
     assert boundary and all(e in wall_edges for e in boundary)
     # and it is the whole outline: both side polylines along the profile, the top and last rows across
-    profile = len(bed_profile(geometry, 5e-5, 0.05)) - 1
+    profile = len(bed_profile(geometry, 1e-6, 0.05)) - 1
     across = round(2 * geometry.half_width / 0.05)
     on_side = [e for e in boundary if all(abs(abs(v[1]) - geometry.half_width) < 1e-9 for v in e)]
     at_top = [e for e in boundary if all(abs(v[0]) < 1e-9 for v in e)]
@@ -132,7 +132,7 @@ def test_without_dam_there_is_no_dam_mesh(geometry):
     (["--angle", "-5"], "chute_mesh: angle must be between 0 and 90 degrees, got -5.0"),
     (["--angle", "90"], "chute_mesh: angle must be between 0 and 90 degrees, got 90.0"),
     (["--arc-tolerance", "0"], "chute_mesh: arc_tolerance and max_facet must be > 0, got 0.0, 0.05"),
-    (["--max-facet", "-1"], "chute_mesh: arc_tolerance and max_facet must be > 0, got 5e-05, -1.0"),
+    (["--max-facet", "-1"], "chute_mesh: arc_tolerance and max_facet must be > 0, got 1e-06, -1.0"),
     (["--dam-thick", "0"], "chute_mesh: dam_thick must be > 0, got 0.0"),
 ])
 def test_bad_input_stops_with_a_message_and_writes_nothing(tmp_path, args, message):
