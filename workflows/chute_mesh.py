@@ -24,9 +24,9 @@ impact for a ball rolling over it (workflows/liggghts_run.py, ARC_TOLERANCE).
 
 Orientation: every facet's normal (right-hand rule on its vertex order, and
 the written ``facet normal``) points into the flow domain; the dam's points
-out of the block. The bed's side edges are the side walls' bottom edges, its
-top edge the back wall's bottom edge and its last edge the end wall's: the
-container has no gap for a ball to leak through.
+out of the block. The side, back and end walls reach 2 cm below the bed, so
+the bed's whole outline lies on a wall: the container has no gap for a ball
+to leak through.
 """
 
 from __future__ import annotations
@@ -48,6 +48,13 @@ from workflows.chute_geometry import ChuteGeometry
 # leaves the box, where the LAMMPS planes are unbounded.
 WALL_HEADROOM = 0.19
 END_WALL_HEIGHT = 0.5
+# The side, back and end walls reach WALL_FOOT below the bed, so that no gap
+# opens along the bed's edges; the side walls' columns follow the bed on a
+# coarse profile (transition chords of SIDE_ARC_TOLERANCE): columns on the
+# bed's own fine chords would be slivers a few mm wide and a metre tall, which
+# LIGGGHTS 3.8 rejects (it aborts without a message after reading the bed)
+WALL_FOOT = 0.02
+SIDE_ARC_TOLERANCE = 5e-5
 
 
 def _split(length: float, max_piece: float) -> np.ndarray:
@@ -106,19 +113,23 @@ def chute_meshes(geometry: ChuteGeometry, dam_thick: float | None, arc_tolerance
     bed = _grid(bed_rows)
 
     top = geometry.z_top + WALL_HEADROOM
+    # side walls: columns on a coarse profile, reaching WALL_FOOT below the bed
+    xs, zs_bed, _ = geometry.bed_point(bed_profile(geometry, SIDE_ARC_TOLERANCE, max_facet))
+    pieces = math.ceil((top - float(np.min(zs_bed)) + WALL_FOOT) / max_facet)
     sides = []
     for y_wall, inward in ((-w, 1.0), (w, -1.0)):
-        rows = np.array([[(xi, y_wall, zi), (xi, y_wall, top)] for xi, zi in zip(x, z)])
+        rows = np.array([[(xi, y_wall, zi - WALL_FOOT + (top - zi + WALL_FOOT) * k / pieces)
+                          for k in range(pieces + 1)] for xi, zi in zip(xs, zs_bed)])
         sides += _oriented(_grid(rows), np.array([0.0, inward, 0.0]))
 
     th = geometry.theta
     up_the_wall = np.array([math.sin(th), 0.0, math.cos(th)])
     corner = np.array([0.0, 0.0, geometry.z_top])
-    t = _split(WALL_HEADROOM / math.cos(th), max_facet)
+    t = -WALL_FOOT + _split(WALL_HEADROOM / math.cos(th) + WALL_FOOT, max_facet)
     back_rows = np.array([[corner + tk * up_the_wall + np.array([0.0, yj, 0.0]) for yj in y] for tk in t])
     back = _oriented(_grid(back_rows), np.array([math.cos(th), 0.0, -math.sin(th)]))
 
-    zs = _split(END_WALL_HEIGHT, max_facet)
+    zs = -WALL_FOOT + _split(END_WALL_HEIGHT + WALL_FOOT, max_facet)
     end_rows = np.array([[(geometry.x_end, yj, zk) for yj in y] for zk in zs])
     end = _oriented(_grid(end_rows), np.array([-1.0, 0.0, 0.0]))
 

@@ -79,6 +79,30 @@ def test_balls_rest_at_the_same_height_on_the_mesh_bed_as_on_the_lammps_bed(tmp_
     assert np.max(np.abs(heights["liggghts"] - heights["lammps"])) < 1e-4
 
 
+def _run_out_speed(dump):
+    """Speed of the ball in its last frames (on the run-out), from a dump.roll."""
+    frames = [block.strip().splitlines() for block in dump.read_text().split("ITEM: TIMESTEP")[1:]]
+    rows = np.array([[float(v) for v in frame[-1].split()] for frame in frames])
+    assert rows[-1, 1] > ChuteGeometry.from_decks(40.0).x_start_of_runout + 0.5
+    return float(np.mean(np.hypot(rows[-10:, 4], rows[-10:, 6])))
+
+
+def test_a_ball_rolls_over_the_mesh_transition_as_over_the_cylinder(tmp_path):
+    run_deck("decks/validation/bed_roll.in", tmp_path / "lammps")
+    reference = _run_out_speed(tmp_path / "lammps" / "dump.roll")
+    speeds = {}
+    for tolerance in (1e-6, 5e-5):
+        write_meshes(tmp_path / f"meshes_{tolerance}", 40.0, None, tolerance, 0.05)
+        liggghts("decks/liggghts/validation/bed_roll.liggghts", tmp_path / f"liggghts_{tolerance}",
+                 {"meshes": tmp_path / f"meshes_{tolerance}"})
+        speeds[tolerance] = _run_out_speed(tmp_path / f"liggghts_{tolerance}" / "dump.roll")
+    # rolling without slip from s = 0.5 m (a 0.805 m drop): v = sqrt(10/7 g h) = 3.359 m/s
+    assert reference == pytest.approx(3.358, abs=0.002)
+    # the default chords (workflows/liggghts_run.py ARC_TOLERANCE) cost it under 0.05 %; 26 chords over 0.1 %
+    assert speeds[1e-6] == pytest.approx(reference, rel=5e-4)
+    assert speeds[5e-5] < reference * (1 - 1e-3)
+
+
 def test_heap_against_the_mesh_dam_loads_it_with_its_downslope_weight(tmp_path):
     assert heap_meshes(["--out", str(tmp_path / "meshes")]) == 0
     liggghts("decks/liggghts/validation/plate_heap.liggghts", tmp_path / "out", {"meshes": tmp_path / "meshes"})

@@ -94,20 +94,29 @@ def test_dam_stands_normal_to_the_bed_at_the_transition(geometry, meshes):
     assert sorted({round(float(c[1]), 9) for c in corners}) == [-geometry.dam_width / 2, geometry.dam_width / 2]
 
 
+def _on_a_facet(point, triangles, tol=1e-9):
+    """Whether point lies on one of the triangles (shape (n, 3, 3)): within tol of its
+    plane and inside its three edges."""
+    a, b, c = triangles[:, 0], triangles[:, 1], triangles[:, 2]
+    n = np.cross(b - a, c - a)
+    n /= np.linalg.norm(n, axis=1)[:, None]
+    on_plane = np.abs(np.einsum("ij,ij->i", point - a, n)) <= tol
+    inside = np.ones(len(triangles), dtype=bool)
+    for p, q in ((a, b), (b, c), (c, a)):
+        inside &= np.einsum("ij,ij->i", np.cross(q - p, point - p), n) >= -tol
+    return bool(np.any(on_plane & inside))
+
+
 def test_container_has_no_gap_between_bed_and_walls(geometry, meshes):
     bed_edges = Counter(frozenset(e) for e in _edges(meshes["bed"]))
-    boundary = [e for e, n in bed_edges.items() if n == 1]
-    wall_edges = {frozenset(e) for name in ("sides", "back", "end") for e in _edges(meshes[name])}
-    # the bed's whole boundary (its sides, top and last edges) is made of wall edges
-    assert boundary and all(e in wall_edges for e in boundary)
-    # and it is the whole outline: both side polylines along the profile, the top and last rows across
-    profile = len(bed_profile(geometry, 1e-6, 0.05)) - 1
-    across = round(2 * geometry.half_width / 0.05)
-    on_side = [e for e in boundary if all(abs(abs(v[1]) - geometry.half_width) < 1e-9 for v in e)]
-    at_top = [e for e in boundary if all(abs(v[0]) < 1e-9 for v in e)]
-    at_end = [e for e in boundary if all(abs(v[0] - geometry.x_end) < 1e-9 for v in e)]
-    assert (len(on_side), len(at_top), len(at_end)) == (2 * profile, across, across)
-    assert len(boundary) == 2 * profile + 2 * across
+    boundary = {v for e, n in bed_edges.items() if n == 1 for v in e}
+    walls = np.array([t for name in ("sides", "back", "end") for t in meshes[name]])
+    # the bed's whole outline (its sides, top and last rows) lies on the walls, which reach below it
+    assert boundary and all(_on_a_facet(np.array(v), walls) for v in boundary)
+    # and every wall reaches below the bed where they meet
+    for name in ("sides", "back", "end"):
+        vertices = np.array(meshes[name]).reshape(-1, 3)
+        assert np.min(geometry.bed_distance(vertices[:, 0], vertices[:, 2])) < -0.01, name
 
 
 def test_files_round_trip_and_report_the_resolution(tmp_path, geometry):
