@@ -1,7 +1,7 @@
 """LAMMPS against LIGGGHTS on the study-001 chute with its dam, from the same settled fills.
 
     python -m workflows.crosscheck [--preset tiny|small] [--seeds 1,2,3] [--jobs 2]
-                                   [--out out/crosscheck] [--fresh]
+                                   [--out out/crosscheck] [--fresh] [--set NAME=VALUE ...]
 
 (``make crosscheck [PRESET=tiny|small] [SEEDS=1,2,3]``.) For each seed:
 
@@ -85,26 +85,46 @@ def parse_seeds(text: str) -> list[int]:
     return seeds
 
 
+# variables the cross-check itself sets, or whose LIGGGHTS copy it passes from the LAMMPS run
+RESERVED = {"preset", "dam", "seed", "settle_only", "start_out", "start_in", "out", "retard", "damping_model"}
+SHARED = ("angle", "cs", "dam_thick", "mu_side", "kn_factor", "wall_kn_factor", "dt_factor", "force_dt",
+          "frame_dt", "skin", "binsize", "t_flow")
+
+
+def parse_setting(text: str) -> tuple[str, str]:
+    name, sep, value = text.partition("=")
+    if not sep or not name or not value:
+        raise argparse.ArgumentTypeError(f"--set takes NAME=VALUE, got {text!r}")
+    if name in RESERVED:
+        raise argparse.ArgumentTypeError(f"--set {name}: the cross-check sets {name} itself")
+    if name not in SHARED:
+        raise argparse.ArgumentTypeError(f"--set {name}: not a variable both chute decks take "
+                                         f"({', '.join(SHARED)})")
+    return name, value
+
+
 def _done(folder: Path) -> bool:
     return (folder / "run.json").is_file()
 
 
-def settle(out: Path, root: Path, preset: str, seed: int, fresh: bool, timeout: float) -> Path:
+def settle(out: Path, root: Path, preset: str, seed: int, fresh: bool, timeout: float,
+           extra: dict | None = None) -> Path:
     folder = out / f"seed_{seed}"
     start = folder / "start.data"
     if fresh or not (start.is_file() and _done(folder / "settle")):
         folder.mkdir(parents=True, exist_ok=True)
-        run_deck(DECK, folder / "settle", {"preset": preset, "dam": 1, "seed": seed, "settle_only": 1,
-                                           "start_out": start}, timeout=timeout, root=root)
+        run_deck(DECK, folder / "settle", {**(extra or {}), "preset": preset, "dam": 1, "seed": seed,
+                                           "settle_only": 1, "start_out": start}, timeout=timeout, root=root)
     return start
 
 
-def flow(out: Path, root: Path, preset: str, seed: int, engine: str, fresh: bool, timeout: float) -> Path:
+def flow(out: Path, root: Path, preset: str, seed: int, engine: str, fresh: bool, timeout: float,
+         extra: dict | None = None) -> Path:
     folder = out / f"seed_{seed}" / engine
     if _done(folder) and not fresh:
         return folder
     start = out / f"seed_{seed}" / "start.data"
-    common = {"preset": preset, "dam": 1, "start_in": start}
+    common = {**(extra or {}), "preset": preset, "dam": 1, "start_in": start}
     if engine == "lammps":
         run_deck(DECK, folder, {**common, **LAMMPS_LAW}, timeout=timeout, root=root)
     elif engine == "lammps_deck":
@@ -112,10 +132,7 @@ def flow(out: Path, root: Path, preset: str, seed: int, engine: str, fresh: bool
     else:
         # the LAMMPS run's time step and neighbour settings, so that both integrate alike
         lammps = json.loads((out / f"seed_{seed}" / "lammps" / "run.json").read_text())
-        shared = {n: lammps["variables"][n].split()[-1] for n in ("angle", "cs", "dam_thick", "mu_side",
-                                                                  "kn_factor", "wall_kn_factor", "dt_factor",
-                                                                  "force_dt", "frame_dt", "skin", "binsize",
-                                                                  "t_flow")}
+        shared = {n: lammps["variables"][n].split()[-1] for n in SHARED}
         liggghts_run.run({**{k: str(v) for k, v in common.items()}, **shared, "out": str(folder)},
                          timeout=timeout, root=root)
         dt_lammps = recorded_number(lammps, "dt")
@@ -225,7 +242,11 @@ def main(argv=None) -> int:
     parser.add_argument("--out", type=Path, default=Path("out/crosscheck"))
     parser.add_argument("--fresh", action="store_true", help="redo finished runs")
     parser.add_argument("--timeout", type=float, default=7200, help="limit per run [s]")
+    parser.add_argument("--set", action="append", default=[], metavar="NAME=VALUE", type=parse_setting,
+                        help="a decks/chute.in variable for every run (kn_factor, angle, cs, ...); "
+                             "LIGGGHTS takes it from the LAMMPS run")
     args = parser.parse_args(argv)
+    extra = dict(args.set)
     if args.jobs < 1:
         parser.error(f"--jobs must be >= 1, got {args.jobs}")
     try:
@@ -243,11 +264,12 @@ def main(argv=None) -> int:
     try:
         with ThreadPoolExecutor(args.jobs) as pool:
             starts = dict(zip(args.seeds, pool.map(
-                lambda s: settle(out, root, args.preset, s, args.fresh, args.timeout), args.seeds)))
+                lambda s: settle(out, root, args.preset, s, args.fresh, args.timeout, extra), args.seeds)))
             # LIGGGHTS takes the LAMMPS run's dt and neighbour settings: LAMMPS first, per seed
             first = [(s, e) for s in args.seeds for e in ("lammps", "lammps_deck")]
-            list(pool.map(lambda se: flow(out, root, args.preset, se[0], se[1], args.fresh, args.timeout), first))
-            list(pool.map(lambda s: flow(out, root, args.preset, s, "liggghts", args.fresh, args.timeout),
+            list(pool.map(lambda se: flow(out, root, args.preset, se[0], se[1], args.fresh, args.timeout, extra),
+                          first))
+            list(pool.map(lambda s: flow(out, root, args.preset, s, "liggghts", args.fresh, args.timeout, extra),
                           args.seeds))
         per_engine = {e: [measure(out / f"seed_{s}" / e, starts[s]) for s in args.seeds] for e in ENGINES}
     except (DeckError, liggghts_run.RunError, CrosscheckError) as error:

@@ -2,7 +2,7 @@
 
     python -m workflows.liggghts_run -var start_in START.data -var out DIR
                                      [-var preset tiny|small|paper] [-var dam 1]
-                                     [-var angle 40] [-var arc_tolerance 1e-6]
+                                     [-var angle 40] [-var arc_tolerance 1e-6] [-var max_facet 0.05]
                                      [-var NAME VALUE ...]
 
 START.data is a settled fill written by decks/chute.in (``-var settle_only 1
@@ -43,6 +43,8 @@ ATOM_TYPES = 3
 # ball rolling over the transition came out 0.25 % slower than on the LAMMPS
 # cylinder, at 1e-6 m (180 chords) 0.02 % (decks/README.md, "Second engine")
 ARC_TOLERANCE = 1e-6
+# largest facet edge on the planes [m] (workflows/chute_mesh.py)
+MAX_FACET = 0.05
 _TYPES_LINE = re.compile(rb"^(\s*)(\d+)(\s+atom types\s*)$", re.MULTILINE)
 
 
@@ -96,8 +98,9 @@ def check(variables: dict) -> dict:
         raise RunError(f"chute.liggghts: -var dam must be 0 or 1, got {dam}", 2)
     if _number(variables, "dam_thick", 0.05) <= 0:
         raise RunError(f"chute.liggghts: -var dam_thick must be > 0, got {variables['dam_thick']}", 2)
-    if _number(variables, "arc_tolerance", ARC_TOLERANCE) <= 0:
-        raise RunError(f"chute.liggghts: -var arc_tolerance must be > 0, got {variables['arc_tolerance']}", 2)
+    for name, default in (("arc_tolerance", ARC_TOLERANCE), ("max_facet", MAX_FACET)):
+        if _number(variables, name, default) <= 0:
+            raise RunError(f"chute.liggghts: -var {name} must be > 0, got {variables[name]}", 2)
     if not Path(variables["start_in"]).is_file():
         raise RunError(f"chute.liggghts: -var start_in {variables['start_in']}: no such file", 2)
     return variables
@@ -151,7 +154,7 @@ def run(variables: dict, timeout: float = 7200, root: Path = PROJECT_ROOT) -> Pa
         (out / stale).unlink(missing_ok=True)
     dam_thick = _number(variables, "dam_thick", 0.05) if variables.get("dam", "0") == "1" else None
     write_meshes(out / "meshes", _number(variables, "angle", 40), dam_thick,
-                 _number(variables, "arc_tolerance", ARC_TOLERANCE), 0.05)
+                 _number(variables, "arc_tolerance", ARC_TOLERANCE), _number(variables, "max_facet", MAX_FACET))
     atoms = start_with_types(Path(variables["start_in"]), out / "start.data")
     deck_vars = {**variables, "out": str(out), "meshes": str(out / "meshes"), "start_in": str(out / "start.data")}
     # (not -screen none: LIGGGHTS 3.8's mesh reader writes to the screen unchecked and crashes)
