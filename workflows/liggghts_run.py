@@ -163,7 +163,7 @@ def run(variables: dict, timeout: float = 7200, root: Path = PROJECT_ROOT) -> Pa
         cmd += ["-var", name, str(value)]
     start = time.perf_counter()
     try:
-        proc = subprocess.run(cmd, cwd=root, capture_output=True, text=True, timeout=timeout,
+        proc = subprocess.run(cmd, cwd=root, capture_output=True, text=True, errors="replace", timeout=timeout,
                               env=dict(os.environ, OMP_NUM_THREADS="1"))
     except subprocess.TimeoutExpired:
         raise RunError(f"liggghts ran past {timeout:.0f} s", 1) from None

@@ -29,7 +29,7 @@ def liggghts(deck, out, variables=None, check=True):
     cmd = [LIGGGHTS, "-in", deck, "-var", "out", str(out)]
     for name, value in (variables or {}).items():
         cmd += ["-var", name, str(value)]
-    proc = subprocess.run(cmd, cwd=PROJECT_ROOT, capture_output=True, text=True, timeout=600)
+    proc = subprocess.run(cmd, cwd=PROJECT_ROOT, capture_output=True, text=True, errors="replace", timeout=600)
     output = proc.stdout + proc.stderr
     if check:
         assert proc.returncode == 0 and "ERROR" not in output, output[-3000:]
