@@ -58,6 +58,7 @@ bench: setup
 	$(VPY) bench/bench_rotation_retard.py
 	$(VPY) bench/bench_dump_reader.py
 	$(VPY) bench/bench_rotne_prager.py
+	$(VPY) bench/bench_scene_speed.py --np $(NP)
 
 # speed against error of the study scenes (an hour or more on 2 cores)
 bench-scenes: setup
