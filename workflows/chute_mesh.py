@@ -133,21 +133,11 @@ def chute_meshes(geometry: ChuteGeometry, dam_thick: float | None, arc_tolerance
     end_rows = np.array([[(geometry.x_end, yj, zk) for yj in y] for zk in zs])
     end = _oriented(_grid(end_rows), np.array([-1.0, 0.0, 0.0]))
 
-    meshes = {"bed": _upward(bed), "sides": sides, "back": back, "end": end}
+    # the bed's normal (sin phi, 0, cos phi) points up everywhere: up is into the flow
+    meshes = {"bed": _oriented(bed, np.array([0.0, 0.0, 1.0])), "sides": sides, "back": back, "end": end}
     if dam_thick is not None:
         meshes["dam"] = dam_box(geometry.dam_corners(dam_thick))
     return meshes
-
-
-def _upward(triangles: list) -> list:
-    """Bed facets with their normals up, away from the bed (into the flow): the bed's
-    normal (sin phi, 0, cos phi) has a positive z component everywhere."""
-    out = []
-    for a, b, c in triangles:
-        if np.cross(b - a, c - a)[2] < 0:
-            b, c = c, b
-        out.append((a, b, c))
-    return out
 
 
 def dam_box(corners: np.ndarray) -> list:

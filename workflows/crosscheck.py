@@ -142,14 +142,6 @@ def flow(out: Path, root: Path, preset: str, seed: int, engine: str, fresh: bool
     return folder
 
 
-def count_atoms(data_file: Path) -> int:
-    for line in data_file.read_text().splitlines()[:20]:
-        words = line.split()
-        if len(words) == 2 and words[1] == "atoms":
-            return int(words[0])
-    raise CrosscheckError(f"{data_file}: no 'atoms' line")
-
-
 def measure(folder: Path, start: Path) -> dict:
     record = json.loads((folder / "run.json").read_text())
     angle, dt = recorded_number(record, "angle"), recorded_number(record, "dt")
@@ -159,7 +151,7 @@ def measure(folder: Path, start: Path) -> dict:
     log = folder / ("log.liggghts" if record.get("engine") == "liggghts" else "log.lammps")
     rate = loop_rate(log)
     metrics.update(wall_s=record["wall_s"], atom_steps_per_s=rate["atom_steps_per_s"],
-                   atoms_start=count_atoms(start), atoms_end=metrics.pop("atoms_deposit"))
+                   atoms_start=liggghts_run.data_file_atoms(start), atoms_end=metrics.pop("atoms_deposit"))
     return metrics
 
 

@@ -106,6 +106,15 @@ def check(variables: dict) -> dict:
     return variables
 
 
+def data_file_atoms(source: Path, data: bytes | None = None) -> int:
+    """The atom count in a LAMMPS data file's header."""
+    data = Path(source).read_bytes() if data is None else data
+    atoms = re.search(rb"^\s*(\d+)\s+atoms\s*$", data, re.MULTILINE)
+    if atoms is None:
+        raise RunError(f"{source}: no 'atoms' line: not a LAMMPS data file", 2)
+    return int(atoms.group(1))
+
+
 def start_with_types(source: Path, target: Path, types: int = ATOM_TYPES) -> int:
     """Copy a LAMMPS data file with its "N atom types" header raised to ``types``; returns its atom count."""
     data = Path(source).read_bytes()
@@ -114,12 +123,10 @@ def start_with_types(source: Path, target: Path, types: int = ATOM_TYPES) -> int
         raise RunError(f"{source}: no 'atom types' line: not a LAMMPS data file", 2)
     if int(match.group(2)) > types:
         raise RunError(f"{source}: {match.group(2)} atom types; the deck's balls are type 1 of {types}", 2)
-    atoms = re.search(rb"^\s*(\d+)\s+atoms\s*$", data, re.MULTILINE)
-    if atoms is None:
-        raise RunError(f"{source}: no 'atoms' line: not a LAMMPS data file", 2)
+    atoms = data_file_atoms(source, data)
     data = data[:match.start(2)] + str(types).encode() + data[match.end(2):]
     write_atomic(target, data)
-    return int(atoms.group(1))
+    return atoms
 
 
 def engine_version(output: str) -> str:
