@@ -11,10 +11,11 @@ from postprocess.impact import Impact
 from postprocess.packing import Packing
 from postprocess.runout import Runout
 from postprocess.segregation import Segregation
+from postprocess.spread import Spread
 
 ANALYSES: dict[str, type[Analysis]] = {cls.name: cls for cls in
-                                       (Runout, Impact, Segregation, Packing, Fronts, HeadTail, Avalanches,
-                                        DeckResult)}
+                                       (Runout, Impact, Segregation, Packing, Spread, Fronts, HeadTail,
+                                        Avalanches, DeckResult)}
 
 
 def analysis_class(name: str) -> type[Analysis]:

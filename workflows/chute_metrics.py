@@ -14,12 +14,12 @@ import math
 import re
 from pathlib import Path
 
-import numpy as np
 
 from postprocess.impact import Impact
 from postprocess.io.dump import iter_frames, read_last
 from postprocess.io.forcefile import read_force_file
 from postprocess.runout import Runout
+from postprocess.spread import Spread
 from workflows.chute_geometry import ChuteGeometry
 
 _LOOP = re.compile(r"^Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
@@ -66,7 +66,7 @@ def chute_metrics(run_dir: Path, angle: float, density: float, dt: float) -> dic
         "centre_of_mass_travel_m": runout.results.L_cm,
         "centre_of_mass_drop_m": runout.results.H_cm,
         "mu_global": runout.results.mu_global,
-        "deposit_width_m": float(np.percentile(deposit["y"], 99) - np.percentile(deposit["y"], 1)),
+        "deposit_width_m": Spread().run([deposit]).results.lateral_width,
         "atoms_deposit": int(deposit.natoms),
         "_dam_series": dam,
     }

@@ -25,6 +25,7 @@ import numpy as np
 from postprocess.io.dump import read_last
 from postprocess.io.forcefile import read_force_file
 from postprocess.impact import decompose
+from postprocess.spread import Spread
 
 BUILDINGS = ("left", "middle", "right")
 
@@ -45,8 +46,7 @@ def summarise(run: Path) -> dict:
     for row in range(1, 8):
         force = np.column_stack([table[f"row{row}_f{c}"] for c in "xyz"])
         out["rows"][f"row{row}"] = float(np.linalg.norm(force, axis=1).max())
-    y = read_last(run / "dump.deposit")["y"]
-    out["lateral_spread"] = float(np.percentile(y, 99) - np.percentile(y, 1))
+    out["lateral_spread"] = Spread().run([read_last(run / "dump.deposit")]).results.lateral_width
     return out
 
 

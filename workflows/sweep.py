@@ -58,7 +58,7 @@ def analyse_run(run_dir: Path, analyses: list[AnalysisSpec]) -> dict:
         for key in a.keys:
             if key not in result:
                 raise KeyError(f"{a.name} gave no '{key}' for {run_dir.name}")
-            scalars[key] = result[key]
+            scalars[a.prefix + key] = result[key]
     return scalars
 
 
@@ -160,7 +160,7 @@ def write_index(spec: Spec, out: Path) -> list[dict]:
         else:
             rows.append({"key": spec.key(point), "variables": point, "status": "missing"})
     variables = sorted({k for r in rows for k in r["variables"]})
-    scalars = [k for a in spec.analyses for k in a.keys]
+    scalars = [c for a in spec.analyses for c in a.columns]
     header = ["key"] + variables + scalars + ["wall_s", "status"]
     write_csv(out / "index.csv", header,
               [[r["key"]] + [r["variables"].get(v, "") for v in variables]

@@ -24,7 +24,7 @@ from workflows.deck_runner import PROJECT_ROOT
 
 SPEC_KEYS = {"name", "deck", "preset", "fixed", "grid", "points", "repeats", "seed_variable",
              "analyses", "plots", "results"}
-ANALYSIS_KEYS = {"name", "files", "params", "keys"}
+ANALYSIS_KEYS = {"name", "files", "params", "keys", "prefix"}
 PLOT_KEYS = {"x", "y", "group", "file"}
 _VARIABLE = re.compile(r"^\s*variable\s+(\S+)\s+(index|string|equal|loop|getenv)\b", re.M)
 _INCLUDE = re.compile(r"^\s*include\s+(\S+)", re.M)
@@ -54,6 +54,11 @@ class AnalysisSpec:
     files: str | list[str]      # a glob (matches in time order) or names (read in the order given)
     params: dict
     keys: list[str]
+    prefix: str = ""    # put before each key in the index: one analysis run twice (two obstacles) stays apart
+
+    @property
+    def columns(self) -> list[str]:
+        return [self.prefix + k for k in self.keys]
 
 
 @dataclass(frozen=True)
@@ -101,7 +106,11 @@ def _analysis(path: Path, k: int, a: dict) -> AnalysisSpec:
         for key in keys:
             if key not in cls.scalars:
                 raise SpecError(f"{where}: '{key}' is not one of its scalars ({', '.join(cls.scalars)})")
-    return AnalysisSpec(name=name, files=a.get("files", cls.default_files), params=params, keys=list(keys))
+    prefix = a.get("prefix", "")
+    if not isinstance(prefix, str) or not re.fullmatch(r"[A-Za-z0-9_]*", prefix):
+        raise SpecError(f"{where}: prefix must be letters, digits and '_', got {prefix!r}")
+    return AnalysisSpec(name=name, files=a.get("files", cls.default_files), params=params, keys=list(keys),
+                        prefix=prefix)
 
 
 def load_spec(path: str | Path) -> Spec:
@@ -153,6 +162,11 @@ def load_spec(path: str | Path) -> Spec:
                 point[seed_variable] = r + 1
             expanded.append(point)
     analyses = [_analysis(path, k, a) for k, a in enumerate(data.get("analyses", []))]
+    columns = [c for a in analyses for c in a.columns]
+    twice = sorted({c for c in columns if columns.count(c) > 1})
+    if twice:
+        raise SpecError(f"{path}: index column '{twice[0]}' comes from two analyses "
+                        f"(give one of them a 'prefix')")
     plots = list(data.get("plots", []))
     for plot in plots:
         _unknown(f"{path}: [[plots]]", plot, PLOT_KEYS)

@@ -157,7 +157,12 @@ def test_a_failed_analysis_keeps_its_run_and_is_redone_without_the_deck(tmp_path
     ("repeat = 3\n[grid]\ne = [0.5]\n", "unknown key 'repeat' (allowed: analyses, deck, fixed, grid, "
      "name, plots, points, preset, repeats, results, seed_variable)"),
     ("[grid]\ne = [0.5]\n[[analyses]]\nname = \"runout\"\nkey = [\"mu_global\"]\n",
-     "analysis 'runout': unknown key 'key' (allowed: files, keys, name, params)"),
+     "analysis 'runout': unknown key 'key' (allowed: files, keys, name, params, prefix)"),
+    ("[grid]\ne = [0.5]\n[[analyses]]\nname = \"result\"\nkeys = [\"e_measured\"]\n"
+     "[[analyses]]\nname = \"result\"\nkeys = [\"e_measured\"]\n",
+     "index column 'e_measured' comes from two analyses (give one of them a 'prefix')"),
+    ("[grid]\ne = [0.5]\n[[analyses]]\nname = \"result\"\nprefix = \"a b\"\nkeys = [\"e_measured\"]\n",
+     "analysis 'result': prefix must be letters, digits and '_', got 'a b'"),
     ("[grid]\ne = [0.5]\n[[analyses]]\nname = \"runout\"\nparams = { nonsense = 1 }\nkeys = [\"mu_global\"]\n",
      "analysis 'runout': Runout: unknown parameter 'nonsense'; parameters are flow_axis, vertical_axis"),
     ("[grid]\ne = [0.5]\n[[analyses]]\nname = \"runout\"\nparams = { g = -1 }\nkeys = [\"mu_global\"]\n",
@@ -195,6 +200,23 @@ def test_impact_analysis_of_force_files_in_a_sweep(tmp_path):
     row = index(out)[0]
     # the heap settles against the plate: the largest 1-ms mean is at least its weight component
     assert float(row["peak_normal"]) >= 0.98 * float(row["weight_component"])
+
+
+def test_one_analysis_twice_with_prefixes_keeps_both_columns(tmp_path):
+    spec = tmp_path / "plates.toml"
+    spec.write_text('name = "plates"\ndeck = "decks/validation/plate_heap.in"\npreset = "tiny"\n'
+                    '[grid]\ntheta = [30]\n'
+                    '[[analyses]]\nname = "impact"\nprefix = "plate_"\nfiles = "forces.txt"\n'
+                    'params = { normal = [1.0, 0.0, 0.0] }\nkeys = ["impulse_normal"]\n'
+                    '[[analyses]]\nname = "impact"\nprefix = "flipped_"\nfiles = "forces.txt"\n'
+                    'params = { normal = [-1.0, 0.0, 0.0] }\nkeys = ["impulse_normal"]\n')
+    out = tmp_path / "out"
+    assert main([str(spec), "--out", str(out)]) == 0
+    row = index(out)[0]
+    assert "impulse_normal" not in row
+    # the same force seen along the opposite normal: the impulse changes sign, nothing else
+    assert float(row["plate_impulse_normal"]) > 0
+    assert float(row["flipped_impulse_normal"]) == -float(row["plate_impulse_normal"])
 
 
 def test_four_point_bidisperse_sweep_indexes_mu_and_gini(tmp_path):
