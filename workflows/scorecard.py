@@ -23,8 +23,8 @@ from pathlib import Path
 
 from postprocess.io.output import write_atomic, write_json
 from workflows.deck_runner import PROJECT_ROOT
-
-AGREES, TREND, DIFFERS, NOT_RUN = "agrees within scatter", "trend only", "differs", "not run"
+from workflows.scorecard_groups import AGREES, DIFFERS, NOT_RUN, TREND, _same
+from workflows.scorecard_groups import RULES as GROUP_RULES
 MONO = ("small", "medium", "large")
 
 
@@ -46,13 +46,6 @@ def within_scatter(claim: dict, path: Path) -> dict:
     verdict = AGREES if scatter is not None and abs(mean - claim["published"]) <= 2 * scatter else DIFFERS
     preset = f"{claim['preset']}, " if claim.get("preset") else ""
     return _row(round(mean, 4), f"{preset}{len(values)} seeds", round(scatter, 4) if scatter else None, verdict)
-
-
-def _same(text, value) -> bool:
-    try:
-        return float(text) == float(value)
-    except (TypeError, ValueError):
-        return str(text) == str(value)
 
 
 def single_head(c: dict) -> dict:
@@ -204,6 +197,8 @@ def evaluate(claim: dict, root: Path = PROJECT_ROOT) -> dict:
         return {**base, **within_scatter(claim, path)}
     if claim["rule"] == "drum_angle":
         return {**base, **drum_angle(claim, json.loads(path.read_text()))}
+    if claim["rule"] in GROUP_RULES:
+        return {**base, **GROUP_RULES[claim["rule"]](claim, path)}
     part, rule = SUMMARY_RULES[claim["rule"]]
     summary = json.loads(path.read_text())
     if part not in summary:
@@ -214,7 +209,8 @@ def evaluate(claim: dict, root: Path = PROJECT_ROOT) -> dict:
 def load_claims(path: Path) -> list[dict]:
     claims = tomllib.loads(path.read_text())["claim"]
     for claim in claims:
-        if claim["rule"] not in ("within_scatter", "drum_angle") and claim["rule"] not in SUMMARY_RULES:
+        if (claim["rule"] not in ("within_scatter", "drum_angle") and claim["rule"] not in SUMMARY_RULES
+                and claim["rule"] not in GROUP_RULES):
             raise ValueError(f"{path}: claim {claim['id']}: unknown rule '{claim['rule']}'")
     return claims
 
