@@ -97,6 +97,7 @@ crosscheck: setup liggghts
 # every published claim beside the committed products under results/ (out/scorecard.md, .json)
 scorecard: setup
 	$(VPY) -m workflows.scorecard
+	$(VPY) -m workflows.readme_tables
 
 clean:
 	$(MAKE) -C lammps_plugins clean

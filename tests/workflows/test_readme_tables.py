@@ -1,0 +1,43 @@
+"""workflows.readme_tables: decks/README.md's measured tables come from results/, not from typing."""
+
+from workflows.deck_runner import PROJECT_ROOT
+from workflows.readme_tables import TABLES, Table, main, render
+
+README = PROJECT_ROOT / "decks" / "README.md"
+
+
+def test_the_committed_readme_tables_match_the_committed_results():
+    assert main(["--check"]) == 0
+
+
+def test_every_table_has_its_markers_in_the_readme():
+    text = README.read_text()
+    for table in TABLES:
+        assert text.count(table.begin()) == 1 and text.count(table.end()) == 1, table.name
+
+
+def test_a_typed_in_number_is_caught(tmp_path, capsys):
+    text = README.read_text()
+    begin = text.index(TABLES[0].begin())
+    row = text.index("\n| 0.05 |", begin) + 1
+    cell = text.index("0.", row + 8)    # the first measured number of the first row
+    changed = text[:cell] + "9" + text[cell + 1:]
+    copy = tmp_path / "README.md"
+    copy.write_text(changed)
+    assert main(["--readme", str(copy), "--check"]) == 1
+    assert "its generated tables differ from results/ (run `make scorecard`)" in capsys.readouterr().err
+    assert main(["--readme", str(copy)]) == 0
+    assert copy.read_text() == text
+
+
+def test_render_groups_seeds_and_sums_columns(tmp_path):
+    index = tmp_path / "results" / "x" / "index.csv"
+    index.parent.mkdir(parents=True)
+    index.write_text("key,case,a,b,wall_s,status\n"
+                     "k1,one,1.0,2.0,10,ok\nk2,one,3.0,2.0,20,ok\nk3,two,5.0,1.0,30,ok\nk4,two,,,5,failed\n")
+    table = Table("t", "results/x/index.csv", (("case", "case"),), (("a", "a", 2), ("a+b", "a + b", 1)), "make x")
+    text = render(table, tmp_path)
+    assert "| one | 2.00 +- 1.41 | 4.0 +- 1.4 | 2 | 15 |" in text
+    assert "| two | 5.00 | 6.0 | 1 | 30 |" in text    # one seed: the value alone; the failed run left out
+    missing = Table("m", "results/none/index.csv", (("case", "case"),), (("a", "a", 2),), "make m")
+    assert render(missing, tmp_path) == f"{missing.begin()}\nNot run: `make m`.\n{missing.end()}"
