@@ -106,6 +106,9 @@ SCENES = {
     "channel": ("decks/channel.in", {"angle": 50, "cs": "cs4"}, "seed", channel_quantities),
     "psm": ("decks/psm.in", {"t_flow": 1.6}, "seed", psm_quantities),
     "bidisperse": ("decks/bidisperse.in", {"ratio": 3, "vs": 0.6}, "seed", bidisperse_quantities),
+    # the sweeps' preset (area 100 large discs), ~30 s a run: the scale the Table 2 and Fig. 11 rows use
+    "bidisperse_small": ("decks/bidisperse.in", {"ratio": 3, "vs": 0.6, "preset": "small"}, "seed",
+                         bidisperse_quantities),
     "heap": ("decks/validation/heap.in", {}, "seed", heap_quantities),
     "drum": ("decks/drum.in", {"shapes": "nonconvex"}, "seed", drum_quantities),
 }
@@ -135,7 +138,7 @@ def make(scene: str, seeds: list[int]) -> Path:
                             "scatter": scatter, "values": vals}
     import lammps_plugins
 
-    record = {"deck": deck, "preset": "tiny", "variables": variables, "seed_variable": seed_variable,
+    record = {"deck": deck, "preset": variables.get("preset", "tiny"), "variables": variables, "seed_variable": seed_variable,
               "seed": seeds[0], "seeds_measured": seeds, "lammps_version": metadata.version("lammps"),
               "plugin_version": metadata.version("granular-avalanches"),
               "git_revision": lammps_plugins._git_revision(),

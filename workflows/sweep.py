@@ -77,7 +77,7 @@ def _files(run_dir: Path, pattern) -> list[Path]:
 
 
 def run_point(deck: str, preset: str, point: dict, run_dir: str, analyses: list[AnalysisSpec], key: str,
-              root: str | None = None) -> dict:
+              root: str | None = None, nprocs: int = 1) -> dict:
     """One task: run the deck unless it ran, then analyse; products.json or failed.json."""
     run_dir = Path(run_dir)
     products = run_dir / "products.json"
@@ -95,7 +95,8 @@ def run_point(deck: str, preset: str, point: dict, run_dir: str, analyses: list[
         env_backup = {k: os.environ.pop(k) for k in list(os.environ)
                       if k.startswith(("PMI_", "MPI_LOCALNRANKS", "HYDRA_"))}
         try:
-            run_deck(deck, run_dir, {**point, "preset": preset}, timeout=3600, root=root or PROJECT_ROOT)
+            run_deck(deck, run_dir, {**point, "preset": preset}, nprocs=nprocs, timeout=3600,
+                     root=root or PROJECT_ROOT)
         except Exception as exc:    # DeckError, a timeout: a failed run, recorded, the sweep goes on
             tail = exc.output[-3000:] if isinstance(exc, DeckError) else f"{type(exc).__name__}: {exc}"
             record.update(status="failed", stage="run", wall_s=round(time.perf_counter() - start, 3),
@@ -199,7 +200,7 @@ def run_sweep(spec: Spec, out: Path, jobs: int = 1, progress: bool = True,
         root = str(snapshot_decks(out))
         with _executor(jobs) as pool:
             futures = [pool.submit(run_point, deck, spec.preset, p, str(out / "runs" / spec.key(p)),
-                                   spec.analyses, spec.key(p), root) for p in todo]
+                                   spec.analyses, spec.key(p), root, spec.nprocs) for p in todo]
             for _ in tqdm(as_completed(futures), total=len(futures), desc=spec.name,
                           disable=not (progress and sys.stderr.isatty())):
                 pass

@@ -23,7 +23,7 @@ from postprocess.registry import ANALYSES
 from workflows.deck_runner import PROJECT_ROOT
 
 SPEC_KEYS = {"name", "deck", "preset", "fixed", "grid", "points", "repeats", "seed_variable",
-             "analyses", "plots", "results"}
+             "analyses", "plots", "results", "nprocs"}
 ANALYSIS_KEYS = {"name", "files", "params", "keys", "prefix"}
 PLOT_KEYS = {"x", "y", "group", "file"}
 _VARIABLE = re.compile(r"^\s*variable\s+(\S+)\s+(index|string|equal|loop|getenv)\b", re.M)
@@ -72,6 +72,7 @@ class Spec:
     analyses: list[AnalysisSpec] = field(default_factory=list)
     plots: list[dict] = field(default_factory=list)
     results: Path | None = None    # where the index is committed (results/<study>/<spec>), for the scorecard
+    nprocs: int = 1                # MPI ranks of each run (mpirun -np); --jobs runs that many at once
 
     def key(self, point: dict) -> str:
         blob = json.dumps({"deck": str(self.deck.relative_to(PROJECT_ROOT)), "preset": self.preset,
@@ -175,6 +176,9 @@ def load_spec(path: str | Path) -> Spec:
     results = data.get("results")
     if results is not None and not str(results).startswith("results/"):
         raise SpecError(f"{path}: results must be a folder under results/, got '{results}'")
-    return Spec(path=path, name=data.get("name") or path.stem, deck=deck, preset=preset,
+    nprocs = data.get("nprocs", 1)
+    if not isinstance(nprocs, int) or isinstance(nprocs, bool) or nprocs < 1:
+        raise SpecError(f"{path}: nprocs must be an integer >= 1, got {nprocs!r}")
+    return Spec(path=path, name=data.get("name") or path.stem, deck=deck, preset=preset, nprocs=nprocs,
                 points=expanded, swept=swept, analyses=analyses, plots=plots,
                 results=PROJECT_ROOT / results if results else None)

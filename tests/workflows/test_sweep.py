@@ -155,7 +155,8 @@ def test_a_failed_analysis_keeps_its_run_and_is_redone_without_the_deck(tmp_path
     ("[grid]\ne = [0.5]\n[[points]]\ne = 0.3\n", "give exactly one of [grid] or [[points]]"),
     ("[grid]\ne = [0.5]\n[[analyses]]\nname = \"fourier\"\nkeys = [\"x\"]\n", "unknown analysis 'fourier'"),
     ("repeat = 3\n[grid]\ne = [0.5]\n", "unknown key 'repeat' (allowed: analyses, deck, fixed, grid, "
-     "name, plots, points, preset, repeats, results, seed_variable)"),
+     "name, nprocs, plots, points, preset, repeats, results, seed_variable)"),
+    ("nprocs = 0\n[grid]\ne = [0.5]\n", "nprocs must be an integer >= 1, got 0"),
     ("[grid]\ne = [0.5]\n[[analyses]]\nname = \"runout\"\nkey = [\"mu_global\"]\n",
      "analysis 'runout': unknown key 'key' (allowed: files, keys, name, params, prefix)"),
     ("[grid]\ne = [0.5]\n[[analyses]]\nname = \"result\"\nkeys = [\"e_measured\"]\n"
@@ -200,6 +201,15 @@ def test_impact_analysis_of_force_files_in_a_sweep(tmp_path):
     row = index(out)[0]
     # the heap settles against the plate: the largest 1-ms mean is at least its weight component
     assert float(row["peak_normal"]) >= 0.98 * float(row["weight_component"])
+
+
+def test_nprocs_runs_each_point_on_that_many_ranks(tmp_path):
+    spec = write_spec(tmp_path, "nprocs = 2\n" + FOUR.replace("0.2, 0.4, 0.6, 0.8", "0.5"))
+    out = tmp_path / "out"
+    assert main([str(spec), "--out", str(out)]) == 0
+    (row,) = index(out)
+    assert json.loads((out / "runs" / row["key"] / "run.json").read_text())["nprocs"] == 2
+    assert float(row["e_measured"]) == pytest.approx(0.5, rel=0.01)
 
 
 def test_one_analysis_twice_with_prefixes_keeps_both_columns(tmp_path):
