@@ -31,7 +31,7 @@ $(BUILD)/rotationretardplugin.so: $(ROTATION_RETARD_SRC) rotation_retard/*.h $(C
 
 ROTNE_PRAGER_SRC := rotne_prager/fix_rotne_prager.cpp rotne_prager/rotne_prager_plugin.cpp $(COMMON_SRC)
 $(BUILD)/rotnepragerplugin.so: $(ROTNE_PRAGER_SRC) rotne_prager/*.h $(COMMON_H) $(BUILD)/lammps_version.h
-	$(CXX) $(CXXFLAGS) -O3 -march=native -fno-math-errno -fopenmp-simd -shared -o $@.tmp $(ROTNE_PRAGER_SRC) && mv $@.tmp $@
+	$(CXX) $(CXXFLAGS) -O3 -march=native -fno-math-errno -fno-trapping-math -fopenmp-simd -shared -o $@.tmp $(ROTNE_PRAGER_SRC) && mv $@.tmp $@
 
 WALTON_BRAUN_SRC := walton_braun/pair_gran_walton_braun.cpp walton_braun/fix_wall_walton_braun.cpp \
                     walton_braun/walton_braun_plugin.cpp $(COMMON_SRC)
@@ -41,7 +41,7 @@ $(BUILD)/waltonbraunplugin.so: $(WALTON_BRAUN_SRC) walton_braun/*.h $(COMMON_H) 
 # The RPY kernels as a plain shared library, for tests against pygrpy (ctypes).
 $(BUILD)/librpykernel.so: rotne_prager/rpy_capi.cpp rotne_prager/*.h
 	@mkdir -p $(BUILD)
-	g++ -std=c++17 -O3 -march=native -fno-math-errno -fopenmp-simd -fPIC -shared -Wall -Wextra -o $@.tmp $< && mv $@.tmp $@
+	g++ -std=c++17 -O3 -march=native -fno-math-errno -fno-trapping-math -fopenmp-simd -fPIC -shared -Wall -Wextra -o $@.tmp $< && mv $@.tmp $@
 
 all: $(BUILD)/librpykernel.so
 

@@ -248,29 +248,27 @@ inline void product_symmetric(const System &s, int rank, int nranks, double *v)
   const Columns c(s);
   const int n = s.n;
   std::vector<double> ux(n, 0.0), uy(n, 0.0), uz(n, 0.0);
-  std::vector<unsigned char> near(n, 0);
   const double k = 1.0 / (8.0 * PI * s.mu);
   const double *X = c.x.data(), *Y = c.y.data(), *Z = c.z.data(), *A = c.a.data();
   const double *FX = c.fx.data(), *FY = c.fy.data(), *FZ = c.fz.data();
   double *UX = ux.data(), *UY = uy.data(), *UZ = uz.data();
-  unsigned char *NEAR = near.data();
   for (int i = rank; i < n; i += nranks) {
     const double xi = X[i], yi = Y[i], zi = Z[i], ai = A[i], ai2 = ai * ai;
     const double fxi = FX[i], fyi = FY[i], fzi = FZ[i];
-    double vx = 0.0, vy = 0.0, vz = 0.0;
-    int any_near = 0;
-#pragma omp simd reduction(+ : vx, vy, vz, any_near)
+    // branch-free, so that it vectorises: the overlapping pairs get weight 0
+    // here and are counted, then added exactly below
+    double vx = 0.0, vy = 0.0, vz = 0.0, overlapping = 0.0;
+#pragma omp simd reduction(+ : vx, vy, vz, overlapping)
     for (int j = i + 1; j < n; j++) {
       const double dx = xi - X[j], dy = yi - Y[j], dz = zi - Z[j];
       const double r2 = dx * dx + dy * dy + dz * dz;
       const double sum = ai + A[j];
-      const bool is_near = r2 <= sum * sum;
-      NEAR[j] = is_near;
-      any_near += is_near;
-      const double inv_r2 = 1.0 / (is_near ? 1.0 : r2);
+      const double far = r2 <= sum * sum ? 0.0 : 1.0;
+      overlapping += 1.0 - far;
+      const double inv_r2 = 1.0 / (far > 0.0 ? r2 : 1.0);
       const double inv_r = std::sqrt(inv_r2);
       const double s2 = (ai2 + A[j] * A[j]) * inv_r2;
-      const double pre = is_near ? 0.0 : k * inv_r;
+      const double pre = far * k * inv_r;
       const double c_id = pre * (1.0 + s2 / 3.0);
       const double c_rr = pre * (1.0 - s2) * inv_r2;
       const double pj = c_rr * (dx * FX[j] + dy * FY[j] + dz * FZ[j]);
@@ -284,9 +282,11 @@ inline void product_symmetric(const System &s, int rank, int nranks, double *v)
     }
     double vi[3] = {vx, vy, vz};
     self_block(s, i).apply_add(s.f + 3 * i, vi);
-    if (any_near) {
+    if (overlapping > 0.0) {
       for (int j = i + 1; j < n; j++) {
-        if (!NEAR[j]) continue;
+        const double dx = xi - X[j], dy = yi - Y[j], dz = zi - Z[j];
+        const double sum = ai + A[j];
+        if (dx * dx + dy * dy + dz * dz > sum * sum) continue;    // the same test as above
         const Block b = pair_block(s, i, j);    // symmetric in free space
         b.apply_add(s.f + 3 * j, vi);
         double vj[3] = {0.0, 0.0, 0.0};
