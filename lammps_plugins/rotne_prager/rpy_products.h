@@ -243,9 +243,12 @@ inline void product_list(const System &s, const int *rows, int count, double *v)
 // each visit the pairs j > i once and add to both v_i and v_j, so nranks
 // ranks share the n^2/2 pair evaluations; v (3n, zeroed by the caller) holds
 // this rank's part of every row, to be summed over ranks.
-inline void product_symmetric(const System &s, int rank, int nranks, double *v)
+// Planar: every particle at one height with no vertical force (the 2-D
+// monolayer of study 000's model I), so the z terms vanish; the sums are the
+// 3-D ones with dz = fz = 0, at less arithmetic per pair.
+template <bool Planar> void product_symmetric_pass(const System &s, const Columns &c, int rank, int nranks,
+                                                   double *v)
 {
-  const Columns c(s);
   const int n = s.n;
   std::vector<double> ux(n, 0.0), uy(n, 0.0), uz(n, 0.0);
   const double k = 1.0 / (8.0 * PI * s.mu);
@@ -260,8 +263,8 @@ inline void product_symmetric(const System &s, int rank, int nranks, double *v)
     double vx = 0.0, vy = 0.0, vz = 0.0, overlapping = 0.0;
 #pragma omp simd reduction(+ : vx, vy, vz, overlapping)
     for (int j = i + 1; j < n; j++) {
-      const double dx = xi - X[j], dy = yi - Y[j], dz = zi - Z[j];
-      const double r2 = dx * dx + dy * dy + dz * dz;
+      const double dx = xi - X[j], dy = yi - Y[j], dz = Planar ? 0.0 : zi - Z[j];
+      const double r2 = Planar ? dx * dx + dy * dy : dx * dx + dy * dy + dz * dz;
       const double sum = ai + A[j];
       const double far = r2 <= sum * sum ? 0.0 : 1.0;
       overlapping += 1.0 - far;
@@ -271,14 +274,16 @@ inline void product_symmetric(const System &s, int rank, int nranks, double *v)
       const double pre = far * k * inv_r;
       const double c_id = pre * (1.0 + s2 / 3.0);
       const double c_rr = pre * (1.0 - s2) * inv_r2;
-      const double pj = c_rr * (dx * FX[j] + dy * FY[j] + dz * FZ[j]);
-      const double pi = c_rr * (dx * fxi + dy * fyi + dz * fzi);
+      const double pj = c_rr * (Planar ? dx * FX[j] + dy * FY[j] : dx * FX[j] + dy * FY[j] + dz * FZ[j]);
+      const double pi = c_rr * (Planar ? dx * fxi + dy * fyi : dx * fxi + dy * fyi + dz * fzi);
       vx += c_id * FX[j] + pj * dx;
       vy += c_id * FY[j] + pj * dy;
-      vz += c_id * FZ[j] + pj * dz;
       UX[j] += c_id * fxi + pi * dx;
       UY[j] += c_id * fyi + pi * dy;
-      UZ[j] += c_id * fzi + pi * dz;
+      if (!Planar) {
+        vz += c_id * FZ[j] + pj * dz;
+        UZ[j] += c_id * fzi + pi * dz;
+      }
     }
     double vi[3] = {vx, vy, vz};
     self_block(s, i).apply_add(s.f + 3 * i, vi);
@@ -305,6 +310,17 @@ inline void product_symmetric(const System &s, int rank, int nranks, double *v)
     v[3 * j + 1] = uy[j];
     v[3 * j + 2] = uz[j];
   }
+}
+
+inline void product_symmetric(const System &s, int rank, int nranks, double *v)
+{
+  const Columns c(s);
+  bool planar = true;
+  for (int j = 0; j < s.n && planar; j++) planar = c.z[j] == c.z[0] && c.fz[j] == 0.0;
+  if (planar)
+    product_symmetric_pass<true>(s, c, rank, nranks, v);
+  else
+    product_symmetric_pass<false>(s, c, rank, nranks, v);
 }
 
 // Largest diagonal entry of any self block: the stiffest mode of explicit Euler.
