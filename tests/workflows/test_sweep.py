@@ -189,16 +189,20 @@ def test_missing_deck_is_a_bad_spec(tmp_path, capsys):
     assert "deck 'decks/nothere.in' does not exist" in capsys.readouterr().err
 
 
-def test_impact_analysis_of_force_files_in_a_sweep(tmp_path):
+def plate_sweep(tmp_path, analyses: str) -> dict:
+    """One run of the plate heap (decks/validation/plate_heap.in) with the given [[analyses]]; its index row."""
     spec = tmp_path / "plates.toml"
     spec.write_text('name = "plates"\ndeck = "decks/validation/plate_heap.in"\npreset = "tiny"\n'
-                    '[grid]\ntheta = [30]\n'
-                    '[[analyses]]\nname = "impact"\nfiles = "forces.txt"\n'
-                    'params = { normal = [1.0, 0.0, 0.0] }\nkeys = ["peak_normal"]\n'
-                    '[[analyses]]\nname = "result"\nkeys = ["weight_component"]\n')
+                    '[grid]\ntheta = [30]\n' + analyses)
     out = tmp_path / "out"
     assert main([str(spec), "--out", str(out)]) == 0
-    row = index(out)[0]
+    return index(out)[0]
+
+
+def test_impact_analysis_of_force_files_in_a_sweep(tmp_path):
+    row = plate_sweep(tmp_path, '[[analyses]]\nname = "impact"\nfiles = "forces.txt"\n'
+                                'params = { normal = [1.0, 0.0, 0.0] }\nkeys = ["peak_normal"]\n'
+                                '[[analyses]]\nname = "result"\nkeys = ["weight_component"]\n')
     # the heap settles against the plate: the largest 1-ms mean is at least its weight component
     assert float(row["peak_normal"]) >= 0.98 * float(row["weight_component"])
 
@@ -213,16 +217,10 @@ def test_nprocs_runs_each_point_on_that_many_ranks(tmp_path):
 
 
 def test_one_analysis_twice_with_prefixes_keeps_both_columns(tmp_path):
-    spec = tmp_path / "plates.toml"
-    spec.write_text('name = "plates"\ndeck = "decks/validation/plate_heap.in"\npreset = "tiny"\n'
-                    '[grid]\ntheta = [30]\n'
-                    '[[analyses]]\nname = "impact"\nprefix = "plate_"\nfiles = "forces.txt"\n'
-                    'params = { normal = [1.0, 0.0, 0.0] }\nkeys = ["impulse_normal"]\n'
-                    '[[analyses]]\nname = "impact"\nprefix = "flipped_"\nfiles = "forces.txt"\n'
-                    'params = { normal = [-1.0, 0.0, 0.0] }\nkeys = ["impulse_normal"]\n')
-    out = tmp_path / "out"
-    assert main([str(spec), "--out", str(out)]) == 0
-    row = index(out)[0]
+    row = plate_sweep(tmp_path, '[[analyses]]\nname = "impact"\nprefix = "plate_"\nfiles = "forces.txt"\n'
+                                'params = { normal = [1.0, 0.0, 0.0] }\nkeys = ["impulse_normal"]\n'
+                                '[[analyses]]\nname = "impact"\nprefix = "flipped_"\nfiles = "forces.txt"\n'
+                                'params = { normal = [-1.0, 0.0, 0.0] }\nkeys = ["impulse_normal"]\n')
     assert "impulse_normal" not in row
     # the same force seen along the opposite normal: the impulse changes sign, nothing else
     assert float(row["plate_impulse_normal"]) > 0
