@@ -169,6 +169,23 @@ def write_index(spec: Spec, out: Path) -> list[dict]:
     return rows
 
 
+def provenance(spec: Spec, out: Path) -> dict:
+    """What made a committed index: the spec, its preset and ranks, and per run the commit and versions
+    its run.json records (runs of one index can come from several commits when a sweep was resumed)."""
+    runs = {}
+    for point in spec.points:
+        record = out / "runs" / spec.key(point) / "run.json"
+        if record.exists():
+            info = json.loads(record.read_text())
+            runs[spec.key(point)] = {k: info.get(k) for k in ("git_revision", "lammps_version", "plugin_version",
+                                                              "nprocs", "finished", "wall_s")}
+    return {"spec": str(spec.path.resolve().relative_to(PROJECT_ROOT)) if spec.path.resolve().is_relative_to(
+                PROJECT_ROOT) else str(spec.path),
+            "name": spec.name, "deck": str(spec.deck.relative_to(PROJECT_ROOT)), "preset": spec.preset,
+            "nprocs": spec.nprocs, "commits": sorted({r["git_revision"] for r in runs.values() if r["git_revision"]}),
+            "runs": runs}
+
+
 def make_plots(spec: Spec, rows: list[dict], out: Path) -> list[Path]:
     from postprocess.plots import mu_against
 
@@ -208,6 +225,7 @@ def run_sweep(spec: Spec, out: Path, jobs: int = 1, progress: bool = True,
     if spec.results is not None:    # the small committed product behind the scorecard
         spec.results.mkdir(parents=True, exist_ok=True)
         write_atomic(spec.results / "index.csv", (out / "index.csv").read_bytes())
+        write_json(spec.results / "provenance.json", provenance(spec, out), sort_keys=True)
     make_plots(spec, rows, out)
     return rows
 

@@ -11,7 +11,8 @@ from pathlib import Path
 
 import pytest
 
-from workflows.sweep import main
+from workflows.sweep import main, provenance
+from workflows.sweep_spec import load_spec
 
 ROOT = Path(__file__).resolve().parents[2]
 DECK = "decks/validation/collision.in"
@@ -55,6 +56,13 @@ def test_four_point_sweep_completes_with_its_index(tmp_path):
     for r in rows:
         record = json.loads((out / "runs" / r["key"] / "run.json").read_text())
         assert record["variables"]["e"] == r["e"] and r["key"] in record["out"]
+    # what a committed index records of its making: the spec, preset, and each run's commit and versions
+    spec = load_spec(tmp_path / "spec.toml")
+    made = provenance(spec, out)
+    assert (made["preset"], made["nprocs"], made["name"]) == ("tiny", 1, "spec")
+    assert sorted(made["runs"]) == sorted(r["key"] for r in rows)
+    revisions = {json.loads((out / "runs" / r["key"] / "run.json").read_text())["git_revision"] for r in rows}
+    assert made["commits"] == sorted(revisions) and all(v["wall_s"] > 0 for v in made["runs"].values())
 
 
 def test_killed_sweep_resumes_without_redoing_or_losing_runs(tmp_path):
