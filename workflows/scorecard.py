@@ -42,10 +42,12 @@ def within_scatter(claim: dict, path: Path) -> dict:
     if not values:
         return _row(None, None, None, NOT_RUN)
     mean = statistics.fmean(values)
-    scatter = statistics.stdev(values) if len(values) > 1 else None
-    verdict = AGREES if scatter is not None and abs(mean - claim["published"]) <= 2 * scatter else DIFFERS
     preset = f"{claim['preset']}, " if claim.get("preset") else ""
-    return _row(round(mean, 4), f"{preset}{len(values)} seeds", round(scatter, 4) if scatter else None, verdict)
+    if len(values) < 2:    # no scatter to judge by: the value is shown, the verdict waits for seeds
+        return _row(round(mean, 4), f"{preset}1 seed", None, NOT_RUN)
+    scatter = statistics.stdev(values)
+    verdict = AGREES if abs(mean - claim["published"]) <= 2 * scatter else DIFFERS
+    return _row(round(mean, 4), f"{preset}{len(values)} seeds", round(scatter, 4), verdict)
 
 
 def single_head(c: dict) -> dict:
@@ -222,7 +224,10 @@ def markdown(rows: list[dict]) -> str:
              "|---|---|---|---|---|---|---|"]
     for r in rows:
         measured = "-" if r["measured"] is None else json.dumps(r["measured"]).replace("|", "/")
-        verdict = r["verdict"] if r["verdict"] != NOT_RUN else f"not run (`{r['command']}`)"
+        verdict = r["verdict"]
+        if verdict == NOT_RUN:
+            verdict = (f"not run (`{r['command']}`)" if r["measured"] is None else
+                       f"not run with enough seeds to judge (`{r['command']}`)")
         lines.append(f"| {r['study']} | {r['quantity']} | {r['published']} ({r['citation']}) | {measured} | "
                      f"{r['preset'] or '-'} | {r['scatter'] if r['scatter'] is not None else '-'} | {verdict} |")
     counts = {v: sum(r["verdict"] == v for r in rows) for v in (AGREES, TREND, DIFFERS, NOT_RUN)}

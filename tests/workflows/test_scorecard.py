@@ -29,6 +29,13 @@ def test_within_scatter_agrees_and_differs_by_twice_the_seeds_deviation(tmp_path
     assert evaluate(claim(published=0.39), tmp_path)["verdict"] == DIFFERS    # 3 deviations away
 
 
+def test_one_seed_shows_its_value_but_waits_for_seeds_to_judge(tmp_path):
+    write_index(tmp_path, [(0.05, "mixed", 0.36)])
+    row = evaluate(claim(), tmp_path)
+    assert (row["verdict"], row["measured"], row["preset"]) == (NOT_RUN, 0.36, "1 seed")
+    assert "not run with enough seeds to judge (`make sweep SWEEP=s.toml`)" in markdown([row])
+
+
 def test_a_missing_product_is_not_run_with_its_command(tmp_path):
     row = evaluate(claim(), tmp_path)
     assert row["verdict"] == NOT_RUN and row["measured"] is None
