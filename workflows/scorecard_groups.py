@@ -20,7 +20,9 @@ How we read the studies' words, each a claim parameter with this default:
 - "a factor of about 2", "about 20 %" (``ratio_about``): r = mean_a / mean_b
   against ``published``; agrees when |r - published| <= max(2 sd_r,
   ``about`` x published) with sd_r from the seeds' scatter (first order) and
-  ``about`` 0.25; trend only when r lies on the published value's side of 1;
+  ``about`` 0.25 (of |published - 1| with ``tolerance_on = "effect"``, for
+  a reduction quoted as a percentage); trend only when r lies on the
+  published value's side of 1;
   differs otherwise.
 - "no minimum" (``no_minimum``): over the groups of ``along`` (v_s), agrees
   when no interior group lies below the lower of the two end groups (the
@@ -139,7 +141,10 @@ def ratio_about(claim: dict, path: Path) -> dict:
     r = a.mean / b.mean
     sd_r = abs(r) * math.hypot(a.se / a.mean, b.se / b.mean)
     published = float(claim["published_value"])
-    tolerance = max(2 * sd_r, claim.get("about", 0.25) * published)
+    # "about 20 % lower" is a statement on the effect 1 - r, so its tolerance scales with the
+    # effect, not with the ratio (0.25 x 0.8 would admit anything from 0 to 40 % lower)
+    scale = abs(published - 1.0) if claim.get("tolerance_on") == "effect" else published
+    tolerance = max(2 * sd_r, claim.get("about", 0.25) * scale)
     if abs(r - published) <= tolerance:
         verdict = AGREES
     elif (r - 1) * (published - 1) > 0:

@@ -62,6 +62,13 @@ def test_ratio_about_a_published_factor(tmp_path):
     assert evaluate(claim("ratio_about", published_value=2.4, about=0.1), tmp_path)["verdict"] == TREND
 
 
+def test_ratio_about_a_quoted_reduction_scales_with_the_effect(tmp_path):
+    write_index(tmp_path, cases([6.4, 6.5, 6.6], [9.9, 10.0, 10.1]))    # 35 % lower: ratio 0.65
+    assert evaluate(claim("ratio_about", published_value=0.8), tmp_path)["verdict"] == AGREES   # 0.25 x 0.8
+    row = evaluate(claim("ratio_about", published_value=0.8, tolerance_on="effect"), tmp_path)
+    assert row["verdict"] == TREND    # 20 % +- 5 %: 35 % lower is beyond it, on the same side of 1
+
+
 def test_summed_keys_and_one_seed_is_not_run(tmp_path):
     write_index(tmp_path, [("cs6", 1.0, 2.0), ("cs6", 2.0, 2.0), ("cs7", 1.0, 1.0)], columns=("cs", "l", "r"))
     row = evaluate(claim("minor_difference", key=None, keys=["l", "r"]), tmp_path)
