@@ -138,7 +138,8 @@ def make(scene: str, seeds: list[int]) -> Path:
                             "scatter": scatter, "values": vals}
     import lammps_plugins
 
-    record = {"deck": deck, "preset": variables.get("preset", "tiny"), "variables": variables, "seed_variable": seed_variable,
+    record = {"deck": deck, "preset": variables.get("preset", "tiny"), "variables": variables,
+              "seed_variable": seed_variable,
               "seed": seeds[0], "seeds_measured": seeds, "lammps_version": metadata.version("lammps"),
               "plugin_version": metadata.version("granular-avalanches"),
               "git_revision": lammps_plugins._git_revision(),

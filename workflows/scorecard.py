@@ -13,7 +13,6 @@ it. Writes ``OUT/scorecard.md`` and ``OUT/scorecard.json`` atomically.
 from __future__ import annotations
 
 import argparse
-import csv
 import json
 import math
 import statistics
@@ -23,22 +22,16 @@ from pathlib import Path
 
 from postprocess.io.output import write_atomic, write_json
 from workflows.deck_runner import PROJECT_ROOT
-from workflows.scorecard_groups import AGREES, DIFFERS, NOT_RUN, TREND, _same
+from workflows.scorecard_groups import AGREES, DIFFERS, NOT_RUN, TREND, _row, read_rows
 from workflows.scorecard_groups import RULES as GROUP_RULES
+from workflows.scorecard_groups import values as select_values
 MONO = ("small", "medium", "large")
-
-
-def _row(measured, preset, scatter, verdict):
-    return {"measured": measured, "preset": preset, "scatter": scatter, "verdict": verdict}
 
 
 def within_scatter(claim: dict, path: Path) -> dict:
     """Mean over the matching rows (the seeds) against the published value: agrees when the
     difference is at most twice the seeds' standard deviation."""
-    with open(path) as fh:
-        rows = [r for r in csv.DictReader(fh) if r.get("status") == "ok"
-                and all(_same(r.get(k), v) for k, v in claim.get("select", {}).items())]
-    values = [float(r[claim["key"]]) for r in rows if r.get(claim["key"]) not in ("", None)]
+    values = select_values(read_rows(path), claim.get("select", {}), claim)
     if not values:
         return _row(None, None, None, NOT_RUN)
     mean = statistics.fmean(values)
@@ -211,8 +204,7 @@ def evaluate(claim: dict, root: Path = PROJECT_ROOT) -> dict:
 def load_claims(path: Path) -> list[dict]:
     claims = tomllib.loads(path.read_text())["claim"]
     for claim in claims:
-        if (claim["rule"] not in ("within_scatter", "drum_angle") and claim["rule"] not in SUMMARY_RULES
-                and claim["rule"] not in GROUP_RULES):
+        if claim["rule"] not in {"within_scatter", "drum_angle", *SUMMARY_RULES, *GROUP_RULES}:
             raise ValueError(f"{path}: claim {claim['id']}: unknown rule '{claim['rule']}'")
     return claims
 
