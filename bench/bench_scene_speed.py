@@ -2,6 +2,7 @@
 
     python bench/bench_scene_speed.py [--np 2] [--preset small] [--scenes chute,psm,channel]
                                       [--stock-steps 2000] [--set NAME=VALUE ...]
+                                      [--variant LABEL:NAME=VALUE[,NAME=VALUE...] ...]
 
 Stock: the wheel's own ``share/lammps/bench/in.chute`` (32,000 atoms,
 gran/hooke/history), run for ``--stock-steps`` steps. Scenes: each deck at
@@ -12,6 +13,14 @@ prints the flow's atom-steps per second, the ratio to stock measured in the
 same run and the loop breakdown (Pair, Neigh, Comm, Output, Modify, Other
 shares of the loop, averaged over ranks), from the log's last "Loop time"
 and "MPI task timing breakdown".
+
+``--variant`` runs every scene once more per variant, with those variables
+on top of ``--set``, in the same run: the cost of one part is the change in
+loop time when a variant removes or replaces it (the profile table of issue
+17), e.g.
+
+    --variant stock-regions:bed_style=union,block_style=dynamic
+    --variant no-retard:retard=0 --variant no-images:snap_dt=1e9
 """
 
 from __future__ import annotations
@@ -90,6 +99,7 @@ def time_scene(name: str, work: Path, preset: str, nprocs: int, extra: dict) -> 
     deck, own = SCENES[name]
     variables = {"preset": preset, **own, **extra}
     out = work / f"{name}_flow"
+    out.parent.mkdir(parents=True, exist_ok=True)
     run(lmp_command(deck, {**variables, "out": out}, nprocs), ROOT)
     return last_loop((out / "log.lammps").read_text())
 
@@ -101,6 +111,13 @@ def parse_setting(text: str) -> tuple[str, str]:
     return name, value
 
 
+def parse_variant(text: str) -> tuple[str, dict]:
+    label, sep, settings = text.partition(":")
+    if not sep or not label or not settings:
+        raise argparse.ArgumentTypeError(f"--variant takes LABEL:NAME=VALUE[,NAME=VALUE...], got {text!r}")
+    return label, dict(parse_setting(item) for item in settings.split(","))
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--np", type=int, default=2)
@@ -108,6 +125,8 @@ def main(argv=None) -> int:
     parser.add_argument("--scenes", default="chute,psm,channel")
     parser.add_argument("--stock-steps", type=int, default=2000)
     parser.add_argument("--set", action="append", default=[], type=parse_setting, metavar="NAME=VALUE")
+    parser.add_argument("--variant", action="append", default=[], type=parse_variant,
+                        metavar="LABEL:NAME=VALUE[,...]")
     parser.add_argument("--work", type=Path, default=None, help="keep the runs here (default a temporary folder)")
     args = parser.parse_args(argv)
     scenes = [s for s in args.scenes.split(",") if s]
@@ -120,14 +139,18 @@ def main(argv=None) -> int:
         rows = {"stock in.chute": time_stock(work, args.stock_steps, args.np)}
         for scene in scenes:
             rows[scene] = time_scene(scene, work, args.preset, args.np, dict(args.set))
+            for label, settings in args.variant:
+                rows[f"{scene} {label}"] = time_scene(scene, work / label, args.preset, args.np,
+                                                      {**dict(args.set), **settings})
     stock = rows["stock in.chute"]["rate"]
     print(f"atom-steps per second on {args.np} rank(s), preset {args.preset}"
           + (f", {' '.join(f'{k}={v}' for k, v in args.set)}" if args.set else ""))
-    header = f"{'run':16s} {'atoms':>6s} {'steps':>6s} {'loop s':>8s} {'M atom-steps/s':>15s} {'x stock':>8s} " + \
+    width = max(16, *(len(name) for name in rows))
+    header = f"{'run':{width}s} {'atoms':>6s} {'steps':>6s} {'loop s':>8s} {'M atom-steps/s':>15s} {'x stock':>8s} " + \
              " ".join(f"{s:>7s}" for s in SECTIONS)
     print(header)
     for name, r in rows.items():
-        print(f"{name:16s} {r['atoms']:6d} {r['steps']:6d} {r['loop_s']:8.1f} {r['rate'] / 1e6:15.3f} "
+        print(f"{name:{width}s} {r['atoms']:6d} {r['steps']:6d} {r['loop_s']:8.1f} {r['rate'] / 1e6:15.3f} "
               f"{r['rate'] / stock:8.3f} " + " ".join(f"{r['shares'][s]:6.1f}%" for s in SECTIONS))
     return 0
 

@@ -10,7 +10,8 @@ VERSION := $(shell sed -n 's/^version = "\(.*\)"/\1/p' ../pyproject.toml)
 CXXFLAGS := -std=c++17 -O2 -fPIC -DLAMMPS_SMALLBIG -Wall -Wextra -Wno-unused-parameter \
             -Icommon -I$(LMPINC) -I$(VENV)/include -I$(BUILD)
 
-PLUGINS := $(BUILD)/rotationretardplugin.so $(BUILD)/rotnepragerplugin.so $(BUILD)/waltonbraunplugin.so
+PLUGINS := $(BUILD)/rotationretardplugin.so $(BUILD)/rotnepragerplugin.so $(BUILD)/waltonbraunplugin.so \
+           $(BUILD)/regionsplugin.so
 
 all: $(PLUGINS)
 
@@ -38,6 +39,10 @@ WALTON_BRAUN_SRC := walton_braun/pair_gran_walton_braun.cpp walton_braun/fix_wal
 $(BUILD)/waltonbraunplugin.so: $(WALTON_BRAUN_SRC) walton_braun/*.h $(COMMON_H) $(BUILD)/lammps_version.h
 	$(CXX) $(CXXFLAGS) -O3 -shared -o $@.tmp $(WALTON_BRAUN_SRC) && mv $@.tmp $@
 
+REGIONS_SRC := regions/region_chute_bed.cpp regions/region_block_rotated.cpp regions/regions_plugin.cpp
+$(BUILD)/regionsplugin.so: $(REGIONS_SRC) regions/*.h $(COMMON_H) $(BUILD)/lammps_version.h
+	$(CXX) $(CXXFLAGS) -O3 -shared -o $@.tmp $(REGIONS_SRC) && mv $@.tmp $@
+
 # The RPY kernels as a plain shared library, for tests against pygrpy (ctypes).
 $(BUILD)/librpykernel.so: rotne_prager/rpy_capi.cpp rotne_prager/*.h
 	@mkdir -p $(BUILD)
@@ -47,10 +52,12 @@ all: $(BUILD)/librpykernel.so
 
 # Native tests of the kernels (no LAMMPS), on common/native_test.h; run by
 # tests/plugins/test_native_kernels.py.
-NATIVE_TESTS := $(BUILD)/test_retard_law $(BUILD)/test_walton_braun_law $(BUILD)/test_rpy_blocks
+NATIVE_TESTS := $(BUILD)/test_retard_law $(BUILD)/test_walton_braun_law $(BUILD)/test_rpy_blocks \
+                $(BUILD)/test_chute_bed_profile
 $(BUILD)/test_retard_law: rotation_retard/test_retard_law.cpp rotation_retard/retard_law.h common/native_test.h
 $(BUILD)/test_walton_braun_law: walton_braun/test_walton_braun_law.cpp walton_braun/walton_braun_law.h $(COMMON_H)
 $(BUILD)/test_rpy_blocks: rotne_prager/test_rpy_blocks.cpp rotne_prager/rpy_blocks.h common/native_test.h
+$(BUILD)/test_chute_bed_profile: regions/test_chute_bed_profile.cpp regions/chute_bed_profile.h common/native_test.h
 $(NATIVE_TESTS):
 	@mkdir -p $(BUILD)
 	g++ -std=c++17 -O2 -Wall -Wextra -Icommon -o $@ $<

@@ -6,9 +6,14 @@
 In the spirit of LAMMPS's unittest YAML files: each file holds the deck,
 its variables, the seeds measured and the one the test runs, the LAMMPS and
 plugin versions and the git revision that made it, and per quantity its
-reference value (the test seed's own value), the values of every seed, their
+reference value (the mean over the seeds), the values of every seed, their
 standard deviation and the tolerance, two standard deviations (a change that
 moves a quantity by more than twice the seeds' scatter is a physics change).
+The reference is the seeds' mean, not the test seed's own value: a change at
+round-off (an equivalent region, another summation order) sends a chaotic
+flow along a new path, a new draw from the seeds' distribution, and against
+an outlying seed's own value such a draw fails with no physics changed (the
+PSM's peak_middle: seed 1 at +1 sd).
 tests/scenes/test_reference_values.py runs each deck at its test seed and
 compares. A commit that regenerates a file must say why physics moved.
 """
@@ -134,7 +139,7 @@ def make(scene: str, seeds: list[int]) -> Path:
     quantities = {}
     for name, vals in values.items():
         scatter = float(np.std(vals, ddof=1)) if len(vals) > 1 else 0.0
-        quantities[name] = {"reference": vals[0], "tolerance": TOLERANCE_SCATTERS * scatter,
+        quantities[name] = {"reference": float(np.mean(vals)), "tolerance": TOLERANCE_SCATTERS * scatter,
                             "scatter": scatter, "values": vals}
     import lammps_plugins
 
@@ -144,6 +149,7 @@ def make(scene: str, seeds: list[int]) -> Path:
               "plugin_version": metadata.version("granular-avalanches"),
               "git_revision": lammps_plugins._git_revision(),
               "made": datetime.date.today().isoformat(),
+              "reference_rule": "the mean over the seeds measured",
               "tolerance_rule": f"{TOLERANCE_SCATTERS:g} x the standard deviation over the seeds measured",
               "quantities": quantities}
     REFERENCE_DIR.mkdir(parents=True, exist_ok=True)

@@ -14,10 +14,11 @@ lammps_version: 2025.7.22.4.0
 plugin_version: 0.1.0
 git_revision: 5c8c1a04ffc9
 made: '2026-12-17'
+reference_rule: the mean over the seeds measured
 tolerance_rule: 2 x the standard deviation over the seeds measured
 quantities:
   mu_global:
-    reference: 0.3272564133154863
+    reference: 0.3362882077900739
     tolerance: 0.0369240228123427
     scatter: 0.01846201140617135
     values:
@@ -25,7 +26,7 @@ quantities:
     - 0.3575273188808173
     - 0.32408089117391814
   mu_body:
-    reference: 0.41719281914793244
+    reference: 0.4172452138931895
     tolerance: 0.0075919792911301924
     scatter: 0.0037959896455650962
     values:
@@ -33,7 +34,7 @@ quantities:
     - 0.41347569282496405
     - 0.42106712970667215
   runaway_count:
-    reference: 25.0
+    reference: 30.666666666666668
     tolerance: 9.865765724632494
     scatter: 4.932882862316247
     values:
@@ -41,7 +42,7 @@ quantities:
     - 33.0
     - 34.0
   gini_small:
-    reference: 0.46986408444327643
+    reference: 0.46211430882531196
     tolerance: 0.05607875816164134
     scatter: 0.02803937908082067
     values:

@@ -1,0 +1,85 @@
+"""region chute/bed and region block/rotated (lammps_plugins/regions) against stock LAMMPS.
+
+* block/rotated is the static form of ``region block ... rotate``: frictional
+  balls on a tilted block (side out) and in one (side in), through
+  wall/gran/region with history, follow the same paths as with stock
+  LAMMPS's dynamic region, to round-off (tests/decks/block_rotated_probe.in);
+* chute/bed is the same surface as the chute's stock three-piece union:
+  frictionless balls (no history, which the union restarts on each piece)
+  slide over it on the same paths (tests/decks/chute_bed_probe.in);
+* every bad argument stops LAMMPS with a message naming it.
+"""
+
+import numpy as np
+import pytest
+
+from postprocess.io.dump import iter_frames
+from workflows.deck_runner import run_deck
+
+
+def frames(out, name):
+    return list(iter_frames(out / name))
+
+
+@pytest.mark.parametrize("side", ["out", "in"])
+def test_block_rotated_follows_stock_block_with_rotate(tmp_path, side):
+    runs = {}
+    for style in ("static", "dynamic"):
+        out = tmp_path / style
+        run_deck("tests/decks/block_rotated_probe.in", out, {"block_style": style, "side": side})
+        runs[style] = frames(out, "dump.probe")
+    static, dynamic = runs["static"], runs["dynamic"]
+    assert len(static) == len(dynamic) == 201
+    touching = sum(float(f["f_block[1]"].sum()) for f in static)
+    assert touching > 1000, "the balls must touch the block for the comparison to mean anything"
+    for a, b in zip(static, dynamic):
+        assert np.array_equal(a["f_block[1]"], b["f_block[1]"]), a.timestep
+        for column in ("x", "y", "z"):
+            # round-off grows along 20,000 frictional steps; 1e-8 m is 1e-6 of a ball
+            assert np.max(np.abs(a[column] - b[column])) < 1e-8, (a.timestep, column)
+
+
+def test_chute_bed_is_the_stock_union_for_frictionless_balls(tmp_path):
+    runs = {}
+    for style in ("smooth", "union"):
+        out = tmp_path / style
+        run_deck("tests/decks/chute_bed_probe.in", out, {"bed_style": style, "angle": 40, "s0": 1.2})
+        runs[style] = frames(out, "dump.probe")
+    smooth, union = runs["smooth"], runs["union"]
+    assert len(smooth) == len(union) > 1000
+    assert smooth[-1]["x"].min() > 1.6, "the balls must cross both tangent points (x 1.20, 1.54 m) onto the run-out"
+    for a, b in zip(smooth, union):
+        assert np.array_equal(a["f_bed[1]"], b["f_bed[1]"]), a.timestep
+        for column in ("x", "z", "vx", "vz"):
+            assert np.max(np.abs(a[column] - b[column])) < 1e-9, (a.timestep, column)
+
+
+BAD = [
+    ("chute/bed", "0 1 40 1.56", "region chute/bed: expected x0 z0 angle L1 LA, got 4 argument(s)"),
+    ("chute/bed", "0 1 95 1.56 0.37", "region chute/bed: angle must be between 0 and 90 degrees, got 95"),
+    ("chute/bed", "0 1 0 1.56 0.37", "region chute/bed: angle must be between 0 and 90 degrees, got 0"),
+    ("chute/bed", "0 1 40 -1 0.37", "region chute/bed: L1 must be >= 0, got -1"),
+    ("chute/bed", "0 1 40 1.56 0", "region chute/bed: LA must be > 0, got 0"),
+    ("chute/bed", "0 1 40 1.56 0.37 open 1", "region chute/bed has no faces to open"),
+    ("chute/bed", "0 1 40 1.56 0.37 sides in", "Unknown region command argument: sides"),
+    ("block/rotated", "0 1 0 1 0 1 30 0 0 0 0 1",
+     "region block/rotated: expected xlo xhi ylo yhi zlo zhi angle Px Py Pz Rx Ry Rz, got 12 argument(s)"),
+    ("block/rotated", "0 1 2 1 0 1 30 0 0 0 0 1 0", "region block/rotated: ylo 2 is above yhi 1"),
+    ("block/rotated", "0 1 0 1 0 1 30 0 0 0 0 0 0", "region block/rotated: the axis R must not be zero"),
+    ("block/rotated", "0 1 0 1 0 1 thirty 0 0 0 0 1 0", "Expected floating point parameter instead of 'thirty'"),
+    ("block/rotated", "0 1 0 1 0 1 30 0 0 0 0 1 0 open 2", "region block/rotated does not support open faces"),
+]
+
+
+@pytest.mark.parametrize("style,args,message", BAD, ids=[f"{s}:{a}" for s, a, _ in BAD])
+def test_bad_region_arguments_stop_with_a_message(refused, style, args, message):
+    code, output = refused("tests/decks/region_bad_input.in", {"region_style": style, "region_args": args})
+    assert code != 0
+    assert message in output
+    assert "region accepted" not in output
+
+
+@pytest.mark.parametrize("style,args", [("chute/bed", "0 1 40 1.56 0.37 units box"),
+                                        ("block/rotated", "0 1 0 1 0 1 30 0 0 0 0 1 0 side out units box")])
+def test_good_region_arguments_are_accepted(out, style, args):
+    run_deck("tests/decks/region_bad_input.in", out, {"region_style": style, "region_args": args})
