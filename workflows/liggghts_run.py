@@ -165,7 +165,7 @@ def run(variables: dict, timeout: float = 7200, root: Path = PROJECT_ROOT) -> Pa
     atoms = start_with_types(Path(variables["start_in"]), out / "start.data")
     deck_vars = {**variables, "out": str(out), "meshes": str(out / "meshes"), "start_in": str(out / "start.data")}
     # (not -screen none: LIGGGHTS 3.8's mesh reader writes to the screen unchecked and crashes)
-    cmd = [exe, "-in", DECK]
+    cmd = [exe, "-in", DECK, "-log", "none"]    # the deck logs to ${out}; no log.liggghts in the cwd
     for name, value in deck_vars.items():
         cmd += ["-var", name, str(value)]
     start = time.perf_counter()

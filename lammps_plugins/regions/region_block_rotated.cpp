@@ -1,4 +1,5 @@
-/* region block/rotated xlo xhi ylo yhi zlo zhi angle Px Py Pz Rx Ry Rz [side in|out] [units ...]
+/* region block/rotated xlo xhi ylo yhi zlo zhi angle Px Py Pz Rx Ry Rz [repeat N dx dy dz]
+ *                      [side in|out] [units ...]
  *
  * LAMMPS's region block with `rotate` is dynamic: every call transforms the
  * point back, calling sin and cos of the angle variable, for every ball on
@@ -9,14 +10,25 @@
  * block's own frame with one matrix product, the nearest surface point is
  * found there exactly as region block does (outside: the clamped point, one
  * contact, which may be an edge or a corner; inside: one contact per face
- * within the cutoff, face k as wall k) and turned back. Angle in degrees. */
+ * within the cutoff, face k as wall k) and turned back. Angle in degrees.
+ *
+ * repeat N dx dy dz: N copies of the block, copy k shifted by k (dx, dy, dz)
+ * in the block's own frame before the turn (a row of obstacles); the region
+ * is their union, and a point is tested only against the copies within
+ * reach along the shift, so a row of ten costs about one block, where
+ * stock LAMMPS needs an intersect of ten exteriors that tests every one.
+ * Copy k's contacts carry wall ids 6k + face (inside) or k (outside), as
+ * an intersect numbers its sub-regions' walls. The copies may not overlap. */
 
 #include "region_block_rotated.h"
 
 #include "error.h"
 #include "utils.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <vector>
 
 using namespace LAMMPS_NS;
 
@@ -28,8 +40,29 @@ RegBlockRotated::RegBlockRotated(LAMMPS *lmp, int narg, char **arg) : Region(lmp
     error->all(FLERR,
                "region block/rotated: expected xlo xhi ylo yhi zlo zhi angle Px Py Pz Rx Ry Rz, got {} argument(s)",
                narg - 2);
-  options(narg - NARGS, &arg[NARGS]);
+  // take `repeat N dx dy dz` out of the keywords; the rest are every region's
+  ncopies = 1;
+  shift[0] = shift[1] = shift[2] = 0.0;
+  std::vector<char *> keywords;
+  bool repeat_given = false;
+  for (int iarg = NARGS; iarg < narg; iarg++) {
+    if (strcmp(arg[iarg], "repeat") != 0) {
+      keywords.push_back(arg[iarg]);
+      continue;
+    }
+    if (repeat_given) error->all(FLERR, "region block/rotated: repeat given twice");
+    if (iarg + 4 >= narg) error->all(FLERR, "region block/rotated: repeat needs N dx dy dz");
+    repeat_given = true;
+    ncopies = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+    if (ncopies < 1) error->all(FLERR, "region block/rotated: repeat N must be >= 1, got {}", ncopies);
+    for (int d = 0; d < 3; d++) shift[d] = utils::numeric(FLERR, arg[iarg + 2 + d], false, lmp);
+    iarg += 4;
+  }
+  options(static_cast<int>(keywords.size()), keywords.data());
   if (openflag) error->all(FLERR, "region block/rotated does not support open faces");
+  shift[0] *= xscale;
+  shift[1] *= yscale;
+  shift[2] *= zscale;
   const double scale[3] = {xscale, yscale, zscale};
   for (int d = 0; d < 3; d++) {
     lo[d] = scale[d] * utils::numeric(FLERR, arg[2 + 2 * d], false, lmp);
@@ -44,6 +77,19 @@ RegBlockRotated::RegBlockRotated(LAMMPS *lmp, int narg, char **arg) : Region(lmp
   const double norm = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
   if (norm == 0.0) error->all(FLERR, "region block/rotated: the axis R must not be zero");
   for (double &c : u) c /= norm;
+
+  shift_len = std::sqrt(shift[0] * shift[0] + shift[1] * shift[1] + shift[2] * shift[2]);
+  if (ncopies > 1 && shift_len == 0.0) error->all(FLERR, "region block/rotated: repeat shift must not be zero");
+  extent_lo = extent_hi = 0.0;
+  for (int d = 0; d < 3; d++) {
+    shift_unit[d] = shift_len > 0.0 ? shift[d] / shift_len : 0.0;
+    const double span = shift_unit[d] * (hi[d] - lo[d]);
+    extent_lo += std::fmin(0.0, span);
+    extent_hi += std::fmax(0.0, span);
+  }
+  if (ncopies > 1 && !(shift_len > extent_hi - extent_lo))
+    error->all(FLERR, "region block/rotated: repeat shift {} must exceed the block's extent {} along it", shift_len,
+               extent_hi - extent_lo);
 
   // Rodrigues: rot = cos I + sin [u]x + (1 - cos) u u^T
   const double c = std::cos(angle), s = std::sin(angle), t = 1.0 - c;
@@ -61,9 +107,10 @@ RegBlockRotated::RegBlockRotated(LAMMPS *lmp, int narg, char **arg) : Region(lmp
     // the box frame's bounding box of the eight corners
     bboxflag = 1;
     double blo[3] = {INFINITY, INFINITY, INFINITY}, bhi[3] = {-INFINITY, -INFINITY, -INFINITY};
-    for (int corner = 0; corner < 8; corner++) {
+    for (int corner = 0; corner < 16; corner++) {
       double own[3];
-      for (int d = 0; d < 3; d++) own[d] = ((corner >> d) & 1) ? hi[d] : lo[d];
+      const double k = (corner >> 3) ? ncopies - 1 : 0;
+      for (int d = 0; d < 3; d++) own[d] = (((corner >> d) & 1) ? hi[d] : lo[d]) + k * shift[d];
       for (int d = 0; d < 3; d++) {
         double box = origin[d];
         for (int e = 0; e < 3; e++) box += rot[d][e] * (own[e] - origin[e]);
@@ -80,9 +127,10 @@ RegBlockRotated::RegBlockRotated(LAMMPS *lmp, int narg, char **arg) : Region(lmp
   } else
     bboxflag = 0;
 
-  cmax = 6;    // inside, a ball may be near all six faces
+  // inside one copy: up to six faces; outside: one contact per copy in reach
+  cmax = ncopies > 6 ? ncopies : 6;
   contact = new Contact[cmax];
-  tmax = interior ? 3 : 1;
+  tmax = interior ? 3 : ncopies;
 }
 
 RegBlockRotated::~RegBlockRotated()
@@ -114,50 +162,91 @@ void RegBlockRotated::add_rotated_contact(int n, const double *x, const double *
   contact[n].varflag = 0;
 }
 
+// Copies k = kfirst..klast are the only ones within `reach` of the point
+// (own frame), from its projection on the shift; none when kfirst > klast.
+void RegBlockRotated::copies_near(const double *own, double reach, int &kfirst, int &klast) const
+{
+  if (ncopies == 1) {
+    kfirst = klast = 0;
+    return;
+  }
+  const double t = (own[0] - lo[0]) * shift_unit[0] + (own[1] - lo[1]) * shift_unit[1] +
+      (own[2] - lo[2]) * shift_unit[2];
+  kfirst = std::max(0, static_cast<int>(std::ceil((t - extent_hi - reach) / shift_len)));
+  klast = std::min(ncopies - 1, static_cast<int>(std::floor((t - extent_lo + reach) / shift_len)));
+}
+
 int RegBlockRotated::inside(double x, double y, double z)
 {
   const double p[3] = {x, y, z};
   double own[3];
   to_own(p, own);
-  for (int d = 0; d < 3; d++)
-    if (own[d] < lo[d] || own[d] > hi[d]) return 0;
-  return 1;
+  int kfirst, klast;
+  copies_near(own, 0.0, kfirst, klast);
+  for (int k = kfirst; k <= klast; k++) {
+    bool in = true;
+    for (int d = 0; d < 3; d++) {
+      const double c = own[d] - k * shift[d];
+      if (c < lo[d] || c > hi[d]) in = false;
+    }
+    if (in) return 1;
+  }
+  return 0;
 }
 
 int RegBlockRotated::surface_interior(double *x, double cutoff)
 {
   double own[3];
   to_own(x, own);
-  for (int d = 0; d < 3; d++)
-    if (own[d] < lo[d] || own[d] > hi[d]) return 0;
-  int n = 0;
-  for (int d = 0; d < 3; d++) {
-    for (int side = 0; side < 2; side++) {
-      const double delta = side == 0 ? own[d] - lo[d] : hi[d] - own[d];
-      if (delta >= cutoff) continue;
-      double face[3] = {own[0], own[1], own[2]};
-      face[d] = side == 0 ? lo[d] : hi[d];
-      add_rotated_contact(n++, x, face, delta, 2 * d + side);
+  int kfirst, klast;
+  copies_near(own, 0.0, kfirst, klast);
+  for (int k = kfirst; k <= klast; k++) {
+    double c[3];
+    bool in = true;
+    for (int d = 0; d < 3; d++) {
+      c[d] = own[d] - k * shift[d];
+      if (c[d] < lo[d] || c[d] > hi[d]) in = false;
     }
+    if (!in) continue;
+    // inside copy k (copies do not overlap): its faces within the cutoff
+    int n = 0;
+    for (int d = 0; d < 3; d++) {
+      for (int side = 0; side < 2; side++) {
+        const double delta = side == 0 ? c[d] - lo[d] : hi[d] - c[d];
+        if (delta >= cutoff) continue;
+        double face[3] = {own[0], own[1], own[2]};
+        face[d] = (side == 0 ? lo[d] : hi[d]) + k * shift[d];
+        add_rotated_contact(n++, x, face, delta, 6 * k + 2 * d + side);
+      }
+    }
+    return n;
   }
-  return n;
+  return 0;
 }
 
 int RegBlockRotated::surface_exterior(double *x, double cutoff)
 {
   double own[3];
   to_own(x, own);
-  bool strictly_inside = true;
-  double nearest[3];
-  for (int d = 0; d < 3; d++) {
-    if (own[d] <= lo[d] - cutoff || own[d] >= hi[d] + cutoff) return 0;
-    if (!(own[d] > lo[d] && own[d] < hi[d])) strictly_inside = false;
-    nearest[d] = std::fmin(std::fmax(own[d], lo[d]), hi[d]);
+  int kfirst, klast;
+  copies_near(own, cutoff, kfirst, klast);
+  int n = 0;
+  for (int k = kfirst; k <= klast; k++) {
+    bool strictly_inside = true, beyond = false;
+    double c[3], nearest[3];
+    for (int d = 0; d < 3; d++) {
+      c[d] = own[d] - k * shift[d];
+      if (c[d] <= lo[d] - cutoff || c[d] >= hi[d] + cutoff) beyond = true;
+      if (!(c[d] > lo[d] && c[d] < hi[d])) strictly_inside = false;
+      nearest[d] = std::fmin(std::fmax(c[d], lo[d]), hi[d]);
+    }
+    if (strictly_inside) return 0;    // inside a block: not in the region's exterior
+    if (beyond) continue;
+    const double dx = c[0] - nearest[0], dy = c[1] - nearest[1], dz = c[2] - nearest[2];
+    const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
+    if (r >= cutoff) continue;
+    for (int d = 0; d < 3; d++) nearest[d] += k * shift[d];
+    add_rotated_contact(n++, x, nearest, r, k);
   }
-  if (strictly_inside) return 0;
-  const double dx = own[0] - nearest[0], dy = own[1] - nearest[1], dz = own[2] - nearest[2];
-  const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
-  if (r >= cutoff) return 0;
-  add_rotated_contact(0, x, nearest, r, 0);
-  return 1;
+  return n;
 }

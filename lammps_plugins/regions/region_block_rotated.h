@@ -19,11 +19,15 @@ class RegBlockRotated : public Region {
   int surface_exterior(double *, double) override;
 
  private:
-  double lo[3], hi[3];    // the block in its own frame
+  double lo[3], hi[3];    // the block (copy 0) in its own frame
   double origin[3];       // a point on the rotation axis
   double rot[3][3];       // own frame -> box frame: x_box = origin + rot (x_own - origin)
+  int ncopies;            // repeat N: copies k = 0..N-1 shifted by k * shift (own frame)
+  double shift[3], shift_len, shift_unit[3];
+  double extent_lo, extent_hi;    // copy 0 along shift_unit, from lo
 
   void to_own(const double *x, double *own) const;
+  void copies_near(const double *own, double reach, int &kfirst, int &klast) const;
   void add_rotated_contact(int n, const double *x, const double *own_surface, double r, int iwall);
 };
 

@@ -4,6 +4,9 @@
   balls on a tilted block (side out) and in one (side in), through
   wall/gran/region with history, follow the same paths as with stock
   LAMMPS's dynamic region, to round-off (tests/decks/block_rotated_probe.in);
+* its ``repeat`` (a row of blocks, as decks/psm.in's matrix rows) gives the
+  same paths as stock LAMMPS's intersect of the blocks' exteriors
+  (tests/decks/block_row_probe.in);
 * chute/bed is the same surface as the chute's stock three-piece union:
   frictionless balls (no history, which the union restarts on each piece)
   slide over it on the same paths (tests/decks/chute_bed_probe.in);
@@ -39,6 +42,23 @@ def test_block_rotated_follows_stock_block_with_rotate(tmp_path, side):
             assert np.max(np.abs(a[column] - b[column])) < 1e-8, (a.timestep, column)
 
 
+def test_block_rotated_repeat_follows_the_stock_intersect_of_its_copies(tmp_path):
+    runs = {}
+    for style in ("repeat", "intersect"):
+        out = tmp_path / style
+        run_deck("tests/decks/block_row_probe.in", out, {"row_style": style})
+        runs[style] = frames(out, "dump.probe")
+    row, stock = runs["repeat"], runs["intersect"]
+    assert len(row) == len(stock) == 201
+    # every block of the row is hit (balls rain across all three)
+    hit_y = np.concatenate([f["y"][f["f_row[1]"] > 0] for f in row])
+    assert hit_y.min() < -0.12 and hit_y.max() > 0.12 and np.any(np.abs(hit_y) < 0.05)
+    for a, b in zip(row, stock):
+        assert np.array_equal(a["f_row[1]"], b["f_row[1]"]), a.timestep
+        for column in ("x", "y", "z"):
+            assert np.max(np.abs(a[column] - b[column])) < 1e-8, (a.timestep, column)
+
+
 def test_chute_bed_is_the_stock_union_for_frictionless_balls(tmp_path):
     runs = {}
     for style in ("smooth", "union"):
@@ -68,6 +88,13 @@ BAD = [
     ("block/rotated", "0 1 0 1 0 1 30 0 0 0 0 0 0", "region block/rotated: the axis R must not be zero"),
     ("block/rotated", "0 1 0 1 0 1 thirty 0 0 0 0 1 0", "Expected floating point parameter instead of 'thirty'"),
     ("block/rotated", "0 1 0 1 0 1 30 0 0 0 0 1 0 open 2", "region block/rotated does not support open faces"),
+    ("block/rotated", "0 1 0 1 0 1 30 0 0 0 0 1 0 repeat 0 0 2 0", "region block/rotated: repeat N must be >= 1, got 0"),
+    ("block/rotated", "0 1 0 1 0 1 30 0 0 0 0 1 0 repeat 3 0 0 0", "region block/rotated: repeat shift must not be zero"),
+    ("block/rotated", "0 1 0 1 0 1 30 0 0 0 0 1 0 repeat 3 0 0.5 0",
+     "region block/rotated: repeat shift 0.5 must exceed the block's extent 1 along it"),
+    ("block/rotated", "0 1 0 1 0 1 30 0 0 0 0 1 0 repeat 3 0 2", "region block/rotated: repeat needs N dx dy dz"),
+    ("block/rotated", "0 1 0 1 0 1 30 0 0 0 0 1 0 repeat 2 0 2 0 repeat 2 0 2 0",
+     "region block/rotated: repeat given twice"),
 ]
 
 
