@@ -20,7 +20,7 @@ loop time when a variant removes or replaces it (the profile table of issue
 17), e.g.
 
     --variant stock-regions:bed_style=union,block_style=dynamic
-    --variant no-retard:retard=0 --variant no-images:snap_dt=1e9
+    --variant no-retard:retard=0 --variant no-images:snap_dt=100
 """
 
 from __future__ import annotations
