@@ -40,8 +40,11 @@ $(BUILD)/waltonbraunplugin.so: $(WALTON_BRAUN_SRC) walton_braun/*.h $(COMMON_H) 
 	$(CXX) $(CXXFLAGS) -O3 -shared -o $@.tmp $(WALTON_BRAUN_SRC) && mv $@.tmp $@
 
 REGIONS_SRC := regions/region_chute_bed.cpp regions/region_block_rotated.cpp regions/regions_plugin.cpp
+# (-fno-semantic-interposition: the regions' helpers are called for every ball
+# on every step; without it each call goes through the PLT and is never
+# inlined. -march=native: ceil/floor inline as one instruction, not libm calls.)
 $(BUILD)/regionsplugin.so: $(REGIONS_SRC) regions/*.h $(COMMON_H) $(BUILD)/lammps_version.h
-	$(CXX) $(CXXFLAGS) -O3 -shared -o $@.tmp $(REGIONS_SRC) && mv $@.tmp $@
+	$(CXX) $(CXXFLAGS) -O3 -march=native -fno-semantic-interposition -shared -o $@.tmp $(REGIONS_SRC) && mv $@.tmp $@
 
 # The RPY kernels as a plain shared library, for tests against pygrpy (ctypes).
 $(BUILD)/librpykernel.so: rotne_prager/rpy_capi.cpp rotne_prager/*.h

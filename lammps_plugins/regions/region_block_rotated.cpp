@@ -79,6 +79,7 @@ RegBlockRotated::RegBlockRotated(LAMMPS *lmp, int narg, char **arg) : Region(lmp
   for (double &c : u) c /= norm;
 
   shift_len = std::sqrt(shift[0] * shift[0] + shift[1] * shift[1] + shift[2] * shift[2]);
+  inv_shift_len = shift_len > 0.0 ? 1.0 / shift_len : 0.0;
   if (ncopies > 1 && shift_len == 0.0) error->all(FLERR, "region block/rotated: repeat shift must not be zero");
   extent_lo = extent_hi = 0.0;
   for (int d = 0; d < 3; d++) {
@@ -103,27 +104,32 @@ RegBlockRotated::RegBlockRotated(LAMMPS *lmp, int narg, char **arg) : Region(lmp
   rot[2][1] = t * u[2] * u[1] + s * u[0];
   rot[2][2] = c + t * u[2] * u[2];
 
-  if (interior) {
-    // the box frame's bounding box of the eight corners
-    bboxflag = 1;
-    double blo[3] = {INFINITY, INFINITY, INFINITY}, bhi[3] = {-INFINITY, -INFINITY, -INFINITY};
-    for (int corner = 0; corner < 16; corner++) {
-      double own[3];
-      const double k = (corner >> 3) ? ncopies - 1 : 0;
-      for (int d = 0; d < 3; d++) own[d] = (((corner >> d) & 1) ? hi[d] : lo[d]) + k * shift[d];
-      for (int d = 0; d < 3; d++) {
-        double box = origin[d];
-        for (int e = 0; e < 3; e++) box += rot[d][e] * (own[e] - origin[e]);
-        blo[d] = std::fmin(blo[d], box);
-        bhi[d] = std::fmax(bhi[d], box);
-      }
+  // the box frame's bounding box of every copy's corners: points beyond it
+  // (most balls, for a dam or an obstacle row) are turned away before the
+  // transform
+  for (int d = 0; d < 3; d++) {
+    bound_lo[d] = INFINITY;
+    bound_hi[d] = -INFINITY;
+  }
+  for (int corner = 0; corner < 16; corner++) {
+    double own[3];
+    const double k = (corner >> 3) ? ncopies - 1 : 0;
+    for (int d = 0; d < 3; d++) own[d] = (((corner >> d) & 1) ? hi[d] : lo[d]) + k * shift[d];
+    for (int d = 0; d < 3; d++) {
+      double box = origin[d];
+      for (int e = 0; e < 3; e++) box += rot[d][e] * (own[e] - origin[e]);
+      bound_lo[d] = std::fmin(bound_lo[d], box);
+      bound_hi[d] = std::fmax(bound_hi[d], box);
     }
-    extent_xlo = blo[0];
-    extent_xhi = bhi[0];
-    extent_ylo = blo[1];
-    extent_yhi = bhi[1];
-    extent_zlo = blo[2];
-    extent_zhi = bhi[2];
+  }
+  if (interior) {
+    bboxflag = 1;
+    extent_xlo = bound_lo[0];
+    extent_xhi = bound_hi[0];
+    extent_ylo = bound_lo[1];
+    extent_yhi = bound_hi[1];
+    extent_zlo = bound_lo[2];
+    extent_zhi = bound_hi[2];
   } else
     bboxflag = 0;
 
@@ -172,13 +178,23 @@ void RegBlockRotated::copies_near(const double *own, double reach, int &kfirst, 
   }
   const double t = (own[0] - lo[0]) * shift_unit[0] + (own[1] - lo[1]) * shift_unit[1] +
       (own[2] - lo[2]) * shift_unit[2];
-  kfirst = std::max(0, static_cast<int>(std::ceil((t - extent_hi - reach) / shift_len)));
-  klast = std::min(ncopies - 1, static_cast<int>(std::floor((t - extent_lo + reach) / shift_len)));
+  const double first = std::ceil((t - extent_hi - reach) * inv_shift_len);
+  const double last = std::floor((t - extent_lo + reach) * inv_shift_len);
+  // (clamped as doubles first: a point far away must not overflow the int)
+  kfirst = static_cast<int>(std::fmax(0.0, first));
+  klast = static_cast<int>(std::fmin(ncopies - 1.0, last));
+}
+
+bool RegBlockRotated::beyond_bounds(const double *x, double reach) const
+{
+  return x[0] < bound_lo[0] - reach || x[0] > bound_hi[0] + reach || x[1] < bound_lo[1] - reach ||
+      x[1] > bound_hi[1] + reach || x[2] < bound_lo[2] - reach || x[2] > bound_hi[2] + reach;
 }
 
 int RegBlockRotated::inside(double x, double y, double z)
 {
   const double p[3] = {x, y, z};
+  if (beyond_bounds(p, 0.0)) return 0;
   double own[3];
   to_own(p, own);
   int kfirst, klast;
@@ -196,6 +212,7 @@ int RegBlockRotated::inside(double x, double y, double z)
 
 int RegBlockRotated::surface_interior(double *x, double cutoff)
 {
+  if (beyond_bounds(x, 0.0)) return 0;
   double own[3];
   to_own(x, own);
   int kfirst, klast;
@@ -226,6 +243,7 @@ int RegBlockRotated::surface_interior(double *x, double cutoff)
 
 int RegBlockRotated::surface_exterior(double *x, double cutoff)
 {
+  if (beyond_bounds(x, cutoff)) return 0;
   double own[3];
   to_own(x, own);
   int kfirst, klast;

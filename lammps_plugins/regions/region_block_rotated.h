@@ -23,8 +23,11 @@ class RegBlockRotated : public Region {
   double origin[3];       // a point on the rotation axis
   double rot[3][3];       // own frame -> box frame: x_box = origin + rot (x_own - origin)
   int ncopies;            // repeat N: copies k = 0..N-1 shifted by k * shift (own frame)
-  double shift[3], shift_len, shift_unit[3];
+  double shift[3], shift_len, inv_shift_len, shift_unit[3];
   double extent_lo, extent_hi;    // copy 0 along shift_unit, from lo
+  double bound_lo[3], bound_hi[3];    // box-frame bounding box of all copies
+
+  bool beyond_bounds(const double *x, double reach) const;
 
   void to_own(const double *x, double *own) const;
   void copies_near(const double *own, double reach, int &kfirst, int &klast) const;
