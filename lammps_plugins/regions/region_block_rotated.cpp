@@ -191,22 +191,27 @@ bool RegBlockRotated::beyond_bounds(const double *x, double reach) const
       x[1] > bound_hi[1] + reach || x[2] < bound_lo[2] - reach || x[2] > bound_hi[2] + reach;
 }
 
+// Whether copy k holds the point (own frame); c = the point in copy 0's frame.
+bool RegBlockRotated::in_copy(const double *own, int k, double *c) const
+{
+  bool in = true;
+  for (int d = 0; d < 3; d++) {
+    c[d] = own[d] - k * shift[d];
+    if (c[d] < lo[d] || c[d] > hi[d]) in = false;
+  }
+  return in;
+}
+
 int RegBlockRotated::inside(double x, double y, double z)
 {
   const double p[3] = {x, y, z};
   if (beyond_bounds(p, 0.0)) return 0;
-  double own[3];
+  double own[3], c[3];
   to_own(p, own);
   int kfirst, klast;
   copies_near(own, 0.0, kfirst, klast);
-  for (int k = kfirst; k <= klast; k++) {
-    bool in = true;
-    for (int d = 0; d < 3; d++) {
-      const double c = own[d] - k * shift[d];
-      if (c < lo[d] || c > hi[d]) in = false;
-    }
-    if (in) return 1;
-  }
+  for (int k = kfirst; k <= klast; k++)
+    if (in_copy(own, k, c)) return 1;
   return 0;
 }
 
@@ -219,12 +224,7 @@ int RegBlockRotated::surface_interior(double *x, double cutoff)
   copies_near(own, 0.0, kfirst, klast);
   for (int k = kfirst; k <= klast; k++) {
     double c[3];
-    bool in = true;
-    for (int d = 0; d < 3; d++) {
-      c[d] = own[d] - k * shift[d];
-      if (c[d] < lo[d] || c[d] > hi[d]) in = false;
-    }
-    if (!in) continue;
+    if (!in_copy(own, k, c)) continue;
     // inside copy k (copies do not overlap): its faces within the cutoff
     int n = 0;
     for (int d = 0; d < 3; d++) {

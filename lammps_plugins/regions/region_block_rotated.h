@@ -28,6 +28,7 @@ class RegBlockRotated : public Region {
   double bound_lo[3], bound_hi[3];    // box-frame bounding box of all copies
 
   bool beyond_bounds(const double *x, double reach) const;
+  bool in_copy(const double *own, int k, double *c) const;
 
   void to_own(const double *x, double *own) const;
   void copies_near(const double *own, double reach, int &kfirst, int &klast) const;

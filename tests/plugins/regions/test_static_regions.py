@@ -20,58 +20,49 @@ from postprocess.io.dump import iter_frames
 from workflows.deck_runner import run_deck
 
 
-def frames(out, name):
-    return list(iter_frames(out / name))
+def runs_of(tmp_path, deck, variable, styles, variables=None):
+    """dump.probe's frames of one deck run per style of `variable`, in the order given."""
+    runs = []
+    for style in styles:
+        out = tmp_path / style
+        run_deck(deck, out, {**(variables or {}), variable: style})
+        runs.append(list(iter_frames(out / "dump.probe")))
+    return runs
+
+
+def assert_same_paths(a_frames, b_frames, contact_column, columns, tolerance):
+    for a, b in zip(a_frames, b_frames):
+        assert np.array_equal(a[contact_column], b[contact_column]), a.timestep
+        for column in columns:
+            assert np.max(np.abs(a[column] - b[column])) < tolerance, (a.timestep, column)
 
 
 @pytest.mark.parametrize("side", ["out", "in"])
 def test_block_rotated_follows_stock_block_with_rotate(tmp_path, side):
-    runs = {}
-    for style in ("static", "dynamic"):
-        out = tmp_path / style
-        run_deck("tests/decks/block_rotated_probe.in", out, {"block_style": style, "side": side})
-        runs[style] = frames(out, "dump.probe")
-    static, dynamic = runs["static"], runs["dynamic"]
+    static, dynamic = runs_of(tmp_path, "tests/decks/block_rotated_probe.in", "block_style",
+                              ("static", "dynamic"), {"side": side})
     assert len(static) == len(dynamic) == 201
     touching = sum(float(f["f_block[1]"].sum()) for f in static)
     assert touching > 1000, "the balls must touch the block for the comparison to mean anything"
-    for a, b in zip(static, dynamic):
-        assert np.array_equal(a["f_block[1]"], b["f_block[1]"]), a.timestep
-        for column in ("x", "y", "z"):
-            # round-off grows along 20,000 frictional steps; 1e-8 m is 1e-6 of a ball
-            assert np.max(np.abs(a[column] - b[column])) < 1e-8, (a.timestep, column)
+    # round-off grows along 20,000 frictional steps; 1e-8 m is 1e-6 of a ball
+    assert_same_paths(static, dynamic, "f_block[1]", ("x", "y", "z"), 1e-8)
 
 
 def test_block_rotated_repeat_follows_the_stock_intersect_of_its_copies(tmp_path):
-    runs = {}
-    for style in ("repeat", "intersect"):
-        out = tmp_path / style
-        run_deck("tests/decks/block_row_probe.in", out, {"row_style": style})
-        runs[style] = frames(out, "dump.probe")
-    row, stock = runs["repeat"], runs["intersect"]
+    row, stock = runs_of(tmp_path, "tests/decks/block_row_probe.in", "row_style", ("repeat", "intersect"))
     assert len(row) == len(stock) == 201
     # every block of the row is hit (balls rain across all three)
     hit_y = np.concatenate([f["y"][f["f_row[1]"] > 0] for f in row])
     assert hit_y.min() < -0.12 and hit_y.max() > 0.12 and np.any(np.abs(hit_y) < 0.05)
-    for a, b in zip(row, stock):
-        assert np.array_equal(a["f_row[1]"], b["f_row[1]"]), a.timestep
-        for column in ("x", "y", "z"):
-            assert np.max(np.abs(a[column] - b[column])) < 1e-8, (a.timestep, column)
+    assert_same_paths(row, stock, "f_row[1]", ("x", "y", "z"), 1e-8)
 
 
 def test_chute_bed_is_the_stock_union_for_frictionless_balls(tmp_path):
-    runs = {}
-    for style in ("smooth", "union"):
-        out = tmp_path / style
-        run_deck("tests/decks/chute_bed_probe.in", out, {"bed_style": style, "angle": 40, "s0": 1.2})
-        runs[style] = frames(out, "dump.probe")
-    smooth, union = runs["smooth"], runs["union"]
+    smooth, union = runs_of(tmp_path, "tests/decks/chute_bed_probe.in", "bed_style", ("smooth", "union"),
+                            {"angle": 40, "s0": 1.2})
     assert len(smooth) == len(union) > 1000
     assert smooth[-1]["x"].min() > 1.6, "the balls must cross both tangent points (x 1.20, 1.54 m) onto the run-out"
-    for a, b in zip(smooth, union):
-        assert np.array_equal(a["f_bed[1]"], b["f_bed[1]"]), a.timestep
-        for column in ("x", "z", "vx", "vz"):
-            assert np.max(np.abs(a[column] - b[column])) < 1e-9, (a.timestep, column)
+    assert_same_paths(smooth, union, "f_bed[1]", ("x", "z", "vx", "vz"), 1e-9)
 
 
 BAD = [
