@@ -1,6 +1,6 @@
 """Speed against error for study 003's bidisperse avalanche (ratio 3, v_s = 0.6).
 
-    python bench/bench_bidisperse_error.py [--preset small] [--np 2] [--seeds 3]
+    python bench/bench_bidisperse_error.py [--preset small] [--np 2] [--seeds 3] [--jobs 1]
 
 Runs, in this run and on this machine: the loading stiffness k_L at the
 study's value (1.7e5 rho d_s^2 g) and /10 and /100, dt = t_c/10 and t_c/25,
@@ -11,7 +11,10 @@ mu_body (the same for the deposit's main body, without the discs that rolled
 away: postprocess/deposit.py), their changes against the stiffest, finest
 run in units of their scatter over seeds, and the deepest bed overlap of the
 deposit (the study keeps overlaps under 0.1 d_s). Results also go to
-out/bench/bidisperse_error.json.
+out/bench/bidisperse_error.json, and the table to
+results/003_bidisperse/bench_bidisperse_error.md (--table), which `make
+scorecard` copies into decks/README.md ("Study 003"). --jobs N runs N decks
+at a time (each on --np ranks): wall times then share the machine.
 """
 
 from __future__ import annotations
@@ -20,6 +23,7 @@ import argparse
 import json
 import math
 import sys
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -29,6 +33,7 @@ import numpy as np  # noqa: E402
 
 from postprocess.io.dump import read_last  # noqa: E402
 from postprocess.runout import Runout  # noqa: E402
+from workflows.committed_table import write_table  # noqa: E402
 from workflows.deck_runner import DeckError, run_deck  # noqa: E402
 
 DECK = "decks/bidisperse.in"
@@ -66,36 +71,51 @@ def main(argv=None) -> int:
     parser.add_argument("--seeds", type=int, default=3)
     parser.add_argument("--out", type=Path, default=ROOT / "out" / "bench" / "bidisperse_error")
     parser.add_argument("--reuse", action="store_true", help="report runs already in --out instead of rerunning them")
+    parser.add_argument("--jobs", type=int, default=1, help="decks run at a time (default 1)")
+    parser.add_argument("--table", type=Path, default=ROOT / "results" / "003_bidisperse" / "bench_bidisperse_error.md")
     args = parser.parse_args(argv)
+    if args.jobs < 1 or args.np < 1:
+        parser.error("--jobs and --np must be >= 1")
     plan = [dict(kL=1, dt_factor=25), dict(kL=1, dt_factor=10), dict(kL=0.1, dt_factor=25),
             dict(kL=0.1, dt_factor=10), dict(kL=0.01, dt_factor=10),
             dict(kL=0.1, dt_factor=10, contact="hooke")]
     plan += [dict(kL=0.1, dt_factor=10, seed=s) for s in range(2, args.seeds + 1)]
-    rows = []
-    for variables in plan:
-        rows.append(measure(args.preset, args.np, args.out, args.reuse, **variables))
-        print(f"  {variables}: {rows[-1].get('wall_s', rows[-1].get('failed'))}", flush=True)
+
+    def one(variables: dict) -> dict:
+        row = measure(args.preset, args.np, args.out, args.reuse, **variables)
+        print(f"  {variables}: {row.get('wall_s', row.get('failed'))}", flush=True)
+        return row
+
+    with ThreadPoolExecutor(max_workers=args.jobs) as pool:
+        rows = list(pool.map(one, plan))
     ok = [r for r in rows if "failed" not in r]
+    if not ok or "failed" in rows[0]:
+        print(f"the reference run failed: {rows[0]}", file=sys.stderr)
+        return 1
     ref = ok[0]
     seeds = [r for r in ok if r.get("kL") == 0.1 and r.get("dt_factor") == 10
              and r.get("contact", "walton_braun") == "walton_braun"]
     scatter = {m: float(np.std([r[m] for r in seeds], ddof=1)) if len(seeds) > 1 else math.nan
                for m in ("mu_global", "mu_body")}
-    print(f"\nbidisperse ratio 3, v_s 0.6, {args.preset} preset, {args.np} ranks; reference = first row; "
-          f"seed scatter (std over {len(seeds)} seeds at k_L/10, t_c/10): mu_global {scatter['mu_global']:.4f}, "
-          f"mu_body {scatter['mu_body']:.4f}")
-    print("| contact | k_L factor | dt = t_c / | seed | wall [s] | speed-up | mu_global | d / scatter "
-          "| mu_body | d / scatter | rolled away | bed overlap / d_s |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    caption = (f"bidisperse ratio 3, v_s 0.6, {args.preset} preset, {args.np} ranks, {args.jobs} decks at a time; "
+               f"reference = first row; seed scatter (std over {len(seeds)} seeds at k_L/10, t_c/10): "
+               f"mu_global {scatter['mu_global']:.4f}, mu_body {scatter['mu_body']:.4f}")
+    table = ["| contact | k_L factor | dt = t_c / | seed | wall [s] | speed-up | mu_global | d / scatter "
+             "| mu_body | d / scatter | rolled away | bed overlap / d_s |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         if "failed" in r:
-            print(f"| {r.get('contact', 'walton_braun')} | {r['kL']:g} | {r['dt_factor']} | {r.get('seed', 1)} "
-                  f"| failed: {r['failed']} |")
+            table.append(f"| {r.get('contact', 'walton_braun')} | {r['kL']:g} | {r['dt_factor']} | {r.get('seed', 1)} "
+                         f"| failed: {r['failed']} |")
             continue
         cells = [f"{r[m]:.4f} | {(r[m] - ref[m]) / scatter[m]:+.2f}" for m in ("mu_global", "mu_body")]
-        print(f"| {r.get('contact', 'walton_braun')} | {r['kL']:g} | {r['dt_factor']} | {r.get('seed', 1)} "
-              f"| {r['wall_s']:.1f} | {ref['wall_s'] / r['wall_s']:.2f} | {cells[0]} | {cells[1]} "
-              f"| {r['runaway_count']} | {r['bed_overlap_final']:.3f} |")
+        table.append(f"| {r.get('contact', 'walton_braun')} | {r['kL']:g} | {r['dt_factor']} | {r.get('seed', 1)} "
+                     f"| {r['wall_s']:.1f} | {ref['wall_s'] / r['wall_s']:.2f} | {cells[0]} | {cells[1]} "
+                     f"| {r['runaway_count']} | {r['bed_overlap_final']:.3f} |")
+    print(f"\n{caption}\n" + "\n".join(table), flush=True)
+    command = (f"python bench/bench_bidisperse_error.py --preset {args.preset} --np {args.np} "
+               f"--seeds {args.seeds} --jobs {args.jobs}")
+    write_table(args.table, caption, table, command)
     args.out.mkdir(parents=True, exist_ok=True)
     (args.out.parent / "bidisperse_error.json").write_text(json.dumps({"rows": rows, "scatter": scatter}, indent=2))
     return 0

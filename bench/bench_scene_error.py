@@ -14,7 +14,9 @@ stiffest kn and the kn ladder at the coarsest dt. The chute's stiffest kn is
 the study's (Table 2, 100 N/m); the channel's stiffest is the small preset's
 (Table 1's 1e8 N/m x 1e-2): the table's own value needs ~1e7 steps per second
 of flow, out of reach of a 2-core machine.
-Outputs: the table on stdout, and out/bench/scene_error/<scene>.json.
+Outputs: the table on stdout, out/bench/scene_error/<scene>.json, and the
+committed table results/001_chute/bench_scene_error_<scene>.md (--table-dir),
+which `make scorecard` copies into decks/README.md ("Study 001").
 """
 
 from __future__ import annotations
@@ -33,6 +35,7 @@ import numpy as np  # noqa: E402
 from postprocess.io.dump import read_last  # noqa: E402
 from postprocess.io.forcefile import read_force_file  # noqa: E402
 from postprocess.impact import decompose  # noqa: E402
+from workflows.committed_table import write_table  # noqa: E402
 from workflows.deck_runner import DeckError, run_deck  # noqa: E402
 
 SCENES = {
@@ -109,6 +112,8 @@ def main(argv=None) -> int:
     parser.add_argument("--np", type=int, default=2)
     parser.add_argument("--out", type=Path, default=ROOT / "out" / "bench" / "scene_error")
     parser.add_argument("--reuse", action="store_true", help="report runs already in --out instead of rerunning them")
+    parser.add_argument("--table-dir", type=Path, default=ROOT / "results" / "001_chute",
+                        help="where bench_scene_error_<scene>.md goes (default results/001_chute)")
     args = parser.parse_args(argv)
     scenes = sorted(SCENES) if args.scene == "all" else [args.scene]
     for scene in scenes:
@@ -122,9 +127,12 @@ def main(argv=None) -> int:
                   f"{rows[-1].get('wall_s', rows[-1].get('failed'))}", flush=True)
         args.out.mkdir(parents=True, exist_ok=True)
         (args.out / f"{scene}.json").write_text(json.dumps(rows, indent=2))
-        print(f"\n{scene} ({spec['deck']}, {args.preset} preset, {args.np} ranks, "
-              f"{spec['fixed']}); reference = first row")
-        print("\n".join(relative(rows, spec["runout"])) + "\n", flush=True)
+        caption = (f"{scene} ({spec['deck']}, {args.preset} preset, {args.np} ranks, "
+                   f"{spec['fixed']}); reference = first row")
+        table = relative(rows, spec["runout"])
+        print(f"\n{caption}\n" + "\n".join(table) + "\n", flush=True)
+        command = f"python bench/bench_scene_error.py --scene {scene} --preset {args.preset} --np {args.np}"
+        write_table(args.table_dir / f"bench_scene_error_{scene}.md", caption, table, command)
     return 0
 
 

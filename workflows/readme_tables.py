@@ -11,6 +11,9 @@ live between marker lines ``<!-- table NAME: begin (make scorecard) -->`` and
 exits 1 when the file differs from what the committed products give (the
 test suite runs it, so a number typed into a table is caught). A missing
 index leaves the table saying "not run" with the command that makes it.
+A benchmark's committed table (``Included``: results/<study>/bench_*.md,
+written by workflows/committed_table.py) is copied between its markers as it
+stands.
 """
 
 from __future__ import annotations
@@ -27,13 +30,9 @@ from workflows.scorecard_groups import read_rows
 
 
 @dataclass(frozen=True)
-class Table:
+class _Marked:
+    """A generated section of the README: between its begin and end marker lines."""
     name: str
-    index: str                          # results/<study>/<spec>/index.csv
-    cases: tuple[tuple[str, str], ...]  # (variable, heading) that tell the cases apart
-    columns: tuple[tuple[str, str, int], ...]   # (index column or "+"-joined sum, heading, digits)
-    command: str
-    note: str = ""
 
     def begin(self) -> str:
         return f"<!-- table {self.name}: begin (make scorecard) -->"
@@ -42,11 +41,27 @@ class Table:
         return f"<!-- table {self.name}: end -->"
 
 
+@dataclass(frozen=True)
+class Table(_Marked):
+    index: str                          # results/<study>/<spec>/index.csv
+    cases: tuple[tuple[str, str], ...]  # (variable, heading) that tell the cases apart
+    columns: tuple[tuple[str, str, int], ...]   # (index column or "+"-joined sum, heading, digits)
+    command: str
+    note: str = ""
+
+
+@dataclass(frozen=True)
+class Included(_Marked):
+    path: str                           # results/<study>/<bench>.md
+    command: str
+
+
 _BIDISPERSE = (("mu_global", "mu_global", 3), ("mu_body", "mu_body", 3), ("runaway_count", "rolled away", 0),
                ("gini_small", "Gini (small, final)", 2))
 _CHUTE = (("peak_normal", "peak F_n [N]", 2), ("time_of_peak", "t_peak [s]", 3),
           ("impulse_normal", "impulse [N s]", 2), ("front", "front x [m]", 3), ("mu_global", "mu_global", 3),
           ("lateral_width", "deposit width [m]", 3), ("lateral_sd", "lateral sd [m]", 3))
+_FIG11 = (("mu_global", "mu_global", 3), ("mu_body", "mu_body", 3), ("h_layer_over_ds", "h_layer / d_s", 2))
 _BUILDINGS = "left_peak_normal+middle_peak_normal+right_peak_normal"
 
 TABLES = (
@@ -59,6 +74,22 @@ TABLES = (
     Table("003-fig11-ratio15", "results/003_bidisperse/bidisperse_fig11_ratio15_small/index.csv",
           (("vs", "v_s"),), _BIDISPERSE[:3],
           "make sweep SWEEP=workflows/sweeps/bidisperse_fig11_ratio15_small.toml"),
+    Table("003-fig11-small", "results/003_bidisperse/bidisperse_fig11_small/index.csv",
+          (("ratio", "ratio"), ("vs", "v_s")), _FIG11 + (("gini_small", "Gini (small, final)", 2),),
+          "make sweep SWEEP=workflows/sweeps/bidisperse_fig11_small.toml"),
+    Table("003-ratio833", "results/003_bidisperse/bidisperse_ratio833_small/index.csv",
+          (("vs", "v_s"),), _FIG11, "make sweep SWEEP=workflows/sweeps/bidisperse_ratio833_small.toml"),
+    Table("003-fig11-area500", "results/003_bidisperse/bidisperse_fig11_area500/index.csv",
+          (("ratio", "ratio"), ("vs", "v_s")), _FIG11,
+          "make sweep SWEEP=workflows/sweeps/bidisperse_fig11_area500.toml"),
+    Table("003-ratio4-paper", "results/003_bidisperse/bidisperse_ratio4_paper/index.csv",
+          (("vs", "v_s"),), _FIG11, "make sweep SWEEP=workflows/sweeps/bidisperse_ratio4_paper.toml"),
+    Table("003-fall-height", "results/003_bidisperse/bidisperse_fall_height/index.csv",
+          (("travel", "travel / d_l"),), _FIG11,
+          "make sweep SWEEP=workflows/sweeps/bidisperse_fall_height.toml"),
+    Table("003-area-small", "results/003_bidisperse/bidisperse_area_small/index.csv",
+          (("area", "area / large discs"),), _FIG11,
+          "make sweep SWEEP=workflows/sweeps/bidisperse_area_small.toml"),
     Table("001-chute-cases", "results/001_chute/chute_cases_small/index.csv",
           (("cs", "case"),), _CHUTE, "make sweep SWEEP=workflows/sweeps/chute_cases_small.toml"),
     Table("001-chute-paper", "results/001_chute/chute_paper/index.csv",
@@ -69,6 +100,16 @@ TABLES = (
            ("right_peak_normal", "right [N]", 3), (_BUILDINGS, "sum [N]", 2),
            ("lateral_width", "deposit width [m]", 3), ("lateral_sd", "lateral sd [m]", 3)),
           "make sweep SWEEP=workflows/sweeps/psm_cases_small.toml"),
+)
+
+
+INCLUDED = (
+    Included("001-error-chute", "results/001_chute/bench_scene_error_chute.md",
+             "python bench/bench_scene_error.py --scene chute --np 2"),
+    Included("001-error-channel", "results/001_chute/bench_scene_error_channel.md",
+             "python bench/bench_scene_error.py --scene channel --np 2"),
+    Included("003-error", "results/003_bidisperse/bench_bidisperse_error.md",
+             "python bench/bench_bidisperse_error.py --np 1 --jobs 2"),
 )
 
 
@@ -86,6 +127,13 @@ def _cell(values: list[float], digits: int) -> str:
     if len(values) == 1:
         return f"{mean:.{digits}f}"
     return f"{mean:.{digits}f} +- {statistics.stdev(values):.{digits}f}"
+
+
+def render_included(table: Included, root: Path = PROJECT_ROOT) -> str:
+    """The benchmark's committed table between its markers, or "not run" with its command."""
+    path = root / table.path
+    text = path.read_text().rstrip("\n") if path.exists() else f"Not run: `{table.command}`."
+    return f"{table.begin()}\n{text}\n{table.end()}"
 
 
 def render(table: Table, root: Path = PROJECT_ROOT) -> str:
@@ -136,6 +184,8 @@ def rewrite(readme: Path, root: Path = PROJECT_ROOT) -> str:
     body = _replace(readme.read_text(), SCORECARD_BEGIN, SCORECARD_END, scorecard_section(root))
     for table in TABLES:
         body = _replace(body, table.begin(), table.end(), render(table, root))
+    for included in INCLUDED:
+        body = _replace(body, included.begin(), included.end(), render_included(included, root))
     return body
 
 

@@ -1,7 +1,7 @@
 """workflows.readme_tables: decks/README.md's measured tables come from results/, not from typing."""
 
 from workflows.deck_runner import PROJECT_ROOT
-from workflows.readme_tables import TABLES, Table, main, render
+from workflows.readme_tables import INCLUDED, TABLES, Included, Table, main, render, render_included
 
 README = PROJECT_ROOT / "decks" / "README.md"
 
@@ -12,7 +12,7 @@ def test_the_committed_readme_tables_match_the_committed_results():
 
 def test_every_table_has_its_markers_in_the_readme():
     text = README.read_text()
-    for table in TABLES:
+    for table in TABLES + INCLUDED:
         assert text.count(table.begin()) == 1 and text.count(table.end()) == 1, table.name
 
 
@@ -41,3 +41,14 @@ def test_render_groups_seeds_and_sums_columns(tmp_path):
     assert "| two | 5.00 | 6.0 | 1 | 30 |" in text    # one seed: the value alone; the failed run left out
     missing = Table("m", "results/none/index.csv", (("case", "case"),), (("a", "a", 2),), "make m")
     assert render(missing, tmp_path) == f"{missing.begin()}\nNot run: `make m`.\n{missing.end()}"
+
+
+def test_an_included_benchmark_table_is_copied_as_it_stands(tmp_path):
+    bench = tmp_path / "results" / "x" / "bench.md"
+    bench.parent.mkdir(parents=True)
+    bench.write_text("caption\n\n| a |\n|---|\n| 1 |\n\n(`python bench/b.py`; commit abc.)\n")
+    table = Included("b", "results/x/bench.md", "python bench/b.py")
+    assert render_included(table, tmp_path) == (f"{table.begin()}\ncaption\n\n| a |\n|---|\n| 1 |\n\n"
+                                                f"(`python bench/b.py`; commit abc.)\n{table.end()}")
+    missing = Included("m", "results/none/bench.md", "python bench/m.py")
+    assert render_included(missing, tmp_path) == f"{missing.begin()}\nNot run: `python bench/m.py`.\n{missing.end()}"
