@@ -27,6 +27,10 @@ How we read the studies' words, each a claim parameter with this default:
 - "no minimum" (``no_minimum``): over the groups of ``along`` (v_s), agrees
   when no interior group lies below the lower of the two end groups (the
   monodisperse ones) by more than 2 combined standard errors.
+- "a minimum" (``minimum``, study 003's Fig. 11 for ratios above 2): the
+  same groups; agrees when an interior group lies more than 2 combined
+  standard errors below the lower end group, trend only when one lies below
+  it by less, differs when none does.
 Fewer than 2 seeds in a group gives "not run": a comparison needs scatter.
 """
 
@@ -155,28 +159,52 @@ def ratio_about(claim: dict, path: Path) -> dict:
     return _row(measured, _preset(claim, a, b), round(sd_r, 3), verdict)
 
 
-def no_minimum(claim: dict, path: Path) -> dict:
-    """Agrees when no interior ``along`` group lies more than 2 combined standard errors below the
-    lower end group."""
+def _deepest_interior(claim: dict, path: Path):
+    """The ``along`` groups, and the interior one deepest below the lower end group (in standard
+    errors); None when there are fewer than 3 groups or a group has fewer than 2 seeds."""
     rows = read_rows(path)
     along = claim["along"]
     levels = sorted({float(r[along]) for r in rows if all(_same(r.get(k), v)
                                                         for k, v in claim.get("select", {}).items())})
     groups = {x: Group(values(rows, {**claim.get("select", {}), along: x}, claim)) for x in levels}
     if len(levels) < 3 or any(g.n < 2 for g in groups.values()):
-        return _row(None, None, None, NOT_RUN)
+        return None
     ends = min((groups[levels[0]], groups[levels[-1]]), key=lambda g: g.mean)
     depths = {x: (g.mean - ends.mean) / math.hypot(g.se, ends.se) for x, g in groups.items()
               if x not in (levels[0], levels[-1])}
-    deepest = min(depths, key=depths.get)
+    deepest = min(depths, key=depths.get)           # the most significant dip, in standard errors
+    lowest = min(depths, key=lambda x: groups[x].mean)    # the lowest mean (study 003's v_s,m)
     measured = {"mean": {f"{x:g}": round(g.mean, 4) for x, g in groups.items()},
                 "deepest interior": f"{along} {deepest:g}: {groups[deepest].mean - ends.mean:+.4f} "
-                                    f"({depths[deepest]:+.1f} se) against the lower end"}
+                                    f"({depths[deepest]:+.1f} se) against the lower end",
+                "lowest interior": f"{along} {lowest:g}: {groups[lowest].mean - ends.mean:+.4f} "
+                                   f"({depths[lowest]:+.1f} se)"}
     n = min(g.n for g in groups.values())
     head = f"{claim['preset']}, " if claim.get("preset") else ""
     scatter = round(statistics.fmean(g.sd for g in groups.values()), 4)
-    return _row(measured, f"{head}{n} seeds", scatter, AGREES if depths[deepest] >= -2 else DIFFERS)
+    return depths[deepest], measured, f"{head}{n} seeds", scatter
+
+
+def no_minimum(claim: dict, path: Path) -> dict:
+    """Agrees when no interior ``along`` group lies more than 2 combined standard errors below the
+    lower end group."""
+    found = _deepest_interior(claim, path)
+    if found is None:
+        return _row(None, None, None, NOT_RUN)
+    depth, measured, preset, scatter = found
+    return _row(measured, preset, scatter, AGREES if depth >= -2 else DIFFERS)
+
+
+def minimum(claim: dict, path: Path) -> dict:
+    """Agrees when an interior ``along`` group lies more than 2 combined standard errors below the
+    lower end group; trend only when it lies below by less."""
+    found = _deepest_interior(claim, path)
+    if found is None:
+        return _row(None, None, None, NOT_RUN)
+    depth, measured, preset, scatter = found
+    verdict = AGREES if depth < -2 else TREND if depth < 0 else DIFFERS
+    return _row(measured, preset, scatter, verdict)
 
 
 RULES = {"minor_difference": minor_difference, "noticeable_difference": noticeable_difference,
-         "ratio_about": ratio_about, "no_minimum": no_minimum}
+         "ratio_about": ratio_about, "no_minimum": no_minimum, "minimum": minimum}

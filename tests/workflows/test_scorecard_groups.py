@@ -85,3 +85,17 @@ def test_no_minimum_over_v_s(tmp_path):
     write_index(tmp_path, dip, columns=("vs", "peak"))
     row = evaluate(claim("no_minimum", along="vs", a=None, b=None), tmp_path)
     assert row["verdict"] == DIFFERS and row["measured"]["deepest interior"].startswith("vs 0.6: -0.0800")
+
+
+def test_a_minimum_over_v_s_within_a_selection(tmp_path):
+    rows = [(ratio, vs, mu + (dip if vs == 0.6 and ratio == 3 else 0.0))
+            for ratio, dip in ((2, 0.0), (3, -0.08)) for vs in (0.0, 0.3, 0.6, 1.0)
+            for mu in (0.39, 0.40, 0.41)]
+    write_index(tmp_path, rows, columns=("ratio", "vs", "peak"))
+    row = evaluate(claim("minimum", along="vs", select={"ratio": 3}, a=None, b=None), tmp_path)
+    assert row["verdict"] == AGREES and row["measured"]["deepest interior"].startswith("vs 0.6: -0.0800")
+    assert row["measured"]["lowest interior"].startswith("vs 0.6: -0.0800")
+    assert evaluate(claim("minimum", along="vs", select={"ratio": 2}, a=None, b=None), tmp_path)["verdict"] == DIFFERS
+    shallow = [(r, vs, mu + (0.075 if (r, vs) == (3, 0.6) else 0.0)) for r, vs, mu in rows]    # 0.005 below: 0.6 se
+    write_index(tmp_path, shallow, columns=("ratio", "vs", "peak"))
+    assert evaluate(claim("minimum", along="vs", select={"ratio": 3}, a=None, b=None), tmp_path)["verdict"] == TREND
