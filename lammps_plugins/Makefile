@@ -11,7 +11,7 @@ CXXFLAGS := -std=c++17 -O2 -fPIC -DLAMMPS_SMALLBIG -Wall -Wextra -Wno-unused-par
             -Icommon -I$(LMPINC) -I$(VENV)/include -I$(BUILD)
 
 PLUGINS := $(BUILD)/rotationretardplugin.so $(BUILD)/rotnepragerplugin.so $(BUILD)/waltonbraunplugin.so \
-           $(BUILD)/regionsplugin.so
+           $(BUILD)/regionsplugin.so $(BUILD)/wallforceplugin.so
 
 all: $(PLUGINS)
 
@@ -45,6 +45,10 @@ REGIONS_SRC := regions/region_chute_bed.cpp regions/region_block_rotated.cpp reg
 # inlined. -march=native: ceil/floor inline as one instruction, not libm calls.)
 $(BUILD)/regionsplugin.so: $(REGIONS_SRC) regions/*.h $(COMMON_H) $(BUILD)/lammps_version.h
 	$(CXX) $(CXXFLAGS) -O3 -march=native -fno-semantic-interposition -shared -o $@.tmp $(REGIONS_SRC) && mv $@.tmp $@
+
+WALL_FORCE_SRC := wall_force/compute_wall_gran_force.cpp wall_force/wall_force_plugin.cpp
+$(BUILD)/wallforceplugin.so: $(WALL_FORCE_SRC) wall_force/*.h $(COMMON_H) $(BUILD)/lammps_version.h
+	$(CXX) $(CXXFLAGS) -O3 -shared -o $@.tmp $(WALL_FORCE_SRC) && mv $@.tmp $@
 
 # The RPY kernels as a plain shared library, for tests against pygrpy (ctypes).
 $(BUILD)/librpykernel.so: rotne_prager/rpy_capi.cpp rotne_prager/*.h

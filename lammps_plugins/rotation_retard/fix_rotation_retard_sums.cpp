@@ -74,34 +74,32 @@ void FixRotationRetard::accumulate_pair_contacts()
   }
 }
 
-// Owned atoms, one pass: wall contacts (column 1 of each wall fix's per-atom
-// array), the speed flag, and the wall terms of the sums. Walls are taken as
+// Owned atoms: wall contacts (column 1 of each wall fix's per-atom array),
+// the speed flag, and the wall terms of the sums. Walls are taken as
 // stationary, as every wall of the study-001 scenes is; the contact normal
-// comes from the contact point on the wall (columns 5-7).
+// comes from the contact point on the wall (columns 5-7). The walls are the
+// outer loop: each wall's array is read front to back, one stream at a time
+// (atom-outer reads one row of every wall per atom: 14 walls in psm.in were
+// 7 % of its loop). The sums come out in the same order, wall by wall.
 void FixRotationRetard::start_sums_with_walls()
 {
   double **x = atom->x, **v = atom->v, **omega = atom->omega;
   double *radius = atom->radius;
   const int nlocal = atom->nlocal;
-  const int nwalls = static_cast<int>(walls.size());
 
-  for (int i = 0; i < nlocal; i++) {
-    double *s = sums[i];
-    int nwall = 0;
-    for (int w = 0; w < nwalls; w++) {
-      double **contact = walls[w]->array_atom;
-      if (contact && contact[i][0] > 0.0) nwall++;
+  for (int i = 0; i < nlocal; i++) sums[i][COUNT] = sums[i][VREL] = sums[i][VSHEAR] = 0.0;
+  for (Fix *wall : walls) {
+    double **contact = wall->array_atom;
+    if (!contact) continue;
+    if (!bw_reads_speeds) {
+      for (int i = 0; i < nlocal; i++)
+        if (contact[i][0] > 0.0) sums[i][COUNT] += 1.0;
+      continue;
     }
-    store[i][WALL_CONTACTS] = nwall;
-    s[COUNT] = nwall;
-    s[VREL] = s[VSHEAR] = 0.0;
-    const bool reads = nwall > 0 ? bw_reads_speeds : bb_reads_speeds;
-    speed_flag[i] = reads ? 1.0 : 0.0;
-    if (!reads || nwall == 0) continue;
-
-    for (int w = 0; w < nwalls; w++) {
-      double **contact = walls[w]->array_atom;
-      if (!contact || contact[i][0] <= 0.0) continue;
+    for (int i = 0; i < nlocal; i++) {
+      if (contact[i][0] <= 0.0) continue;
+      double *s = sums[i];
+      s[COUNT] += 1.0;
       double n[3] = {x[i][0] - contact[i][4], x[i][1] - contact[i][5], x[i][2] - contact[i][6]};
       const double d = sqrt(Contact::dot(n, n));
       const double dinv = d > 0.0 ? 1.0 / d : 0.0;
@@ -112,6 +110,11 @@ void FixRotationRetard::start_sums_with_walls()
       s[VREL] += sqrt(Contact::dot(v[i], v[i]));
       s[VSHEAR] += sqrt(Contact::dot(slip, slip));
     }
+  }
+  for (int i = 0; i < nlocal; i++) {
+    const double nwall = sums[i][COUNT];
+    store[i][WALL_CONTACTS] = nwall;
+    speed_flag[i] = (nwall > 0.0 ? bw_reads_speeds : bb_reads_speeds) ? 1.0 : 0.0;
   }
   // ghosts collect pair terms for their owners (reverse comm, newton on)
   const int nall = nlocal + atom->nghost;

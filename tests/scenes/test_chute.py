@@ -132,6 +132,7 @@ def test_tiny_psm_without_matrix_has_zero_row_forces(out):
     (PSM, {"attack": 200}, "psm: -var attack must be between 20 and 160 degrees, got 200"),
     (PSM, {"psm": 3}, "psm: -var psm must be 0 or 1, got 3"),
     (PSM, {"psm_s0": 1.2}, "psm: -var psm_s0 = 1.2 m puts the matrix off the incline"),
+    (PSM, {"force_sum": "sum"}, "psm: -var force_sum must be plugin or reduce, got sum"),
 ])
 def test_bad_input_stops_before_any_run(refused, deck, variables, message):
     code, output = refused(deck, variables)
