@@ -9,13 +9,16 @@ from __future__ import annotations
 import json
 import os
 import shutil
+import signal
 import subprocess
+import time
 from dataclasses import dataclass
 from pathlib import Path
 
 from workflows.lammps_env import executable
 
 PROJECT_ROOT = Path(__file__).resolve().parent.parent
+_RUNNING: set[subprocess.Popen] = set()    # this process's deck runs, for end_running_decks
 
 
 class DeckError(RuntimeError):
@@ -55,12 +58,78 @@ def run_deck(deck: str | Path, out: str | Path, variables: dict | None = None,
     out = Path(out).resolve()
     merged = {"preset": "tiny", **(variables or {}), "out": out}
     env = dict(os.environ, OMP_NUM_THREADS=os.environ.get("OMP_NUM_THREADS", "1"))
-    proc = subprocess.run(lmp_command(deck, merged, nprocs), cwd=root, env=env,
-                          capture_output=True, text=True, timeout=timeout)
-    output = proc.stdout + proc.stderr
+    # lmp is a Python launcher that starts the LAMMPS binary, and mpirun starts ranks: killing only
+    # the child would leave them running. Whatever ends the wait (the timeout, Ctrl-C, a SIGTERM
+    # turned into SystemExit) ends the child's whole process tree.
+    proc = subprocess.Popen(lmp_command(deck, merged, nprocs), cwd=root, env=env, stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True)
+    _RUNNING.add(proc)
+    try:
+        stdout, stderr = proc.communicate(timeout=timeout)
+    except BaseException:
+        end_process_tree(proc)
+        raise
+    finally:
+        _RUNNING.discard(proc)
+    output = stdout + stderr
     if check and proc.returncode != 0:
         raise DeckError(str(deck), proc.returncode, output)
     return DeckRun(out=out, output=output)
+
+
+def _descendants(pid: int) -> list[int]:
+    """The processes below ``pid`` (children, their children, ...), from /proc."""
+    children: dict[int, list[int]] = {}
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            text = stat.read_text()
+        except OSError:    # ended while we looked
+            continue
+        fields = text[text.rindex(")") + 2:].split()    # after "pid (comm) "
+        children.setdefault(int(fields[1]), []).append(int(stat.parent.name))
+    found, todo = [], [pid]
+    while todo:
+        for child in children.get(todo.pop(), []):
+            found.append(child)
+            todo.append(child)
+    return found
+
+
+def end_process_tree(proc: subprocess.Popen, grace: float = 5.0) -> None:
+    """SIGTERM to ``proc`` and every process below it, SIGKILL to those left after ``grace`` seconds;
+    ``proc`` is reaped. The tree is read first: a child whose parent ends is handed to init."""
+    tree = [proc.pid] + _descendants(proc.pid)
+    for sig in (signal.SIGTERM, signal.SIGKILL):
+        for pid in tree:
+            try:
+                os.kill(pid, sig)
+            except ProcessLookupError:
+                pass
+        if sig == signal.SIGTERM:
+            try:
+                proc.communicate(timeout=grace)
+            except subprocess.TimeoutExpired:
+                pass
+            deadline = time.monotonic() + grace
+            while time.monotonic() < deadline and any(_alive(pid) for pid in tree[1:]):
+                time.sleep(0.05)
+    proc.wait()
+
+
+def _alive(pid: int) -> bool:
+    """Running (a zombie waiting for its reaper is not)."""
+    try:
+        text = Path(f"/proc/{pid}/stat").read_text()
+    except OSError:
+        return False
+    return text[text.rindex(")") + 2:].split()[0] != "Z"
+
+
+def end_running_decks() -> None:
+    """End every deck run of this process, with its process group (a signal handler's last act
+    before the process exits: workflows/sweep.py's pool workers)."""
+    for proc in list(_RUNNING):
+        end_process_tree(proc)
 
 
 def snapshot_decks(out: Path) -> Path:

@@ -25,6 +25,9 @@ receives a copy, the committed product the scorecard reads. The runs read their 
 a deck while it runs, so an edit in the working tree would otherwise reach
 the runs in flight. ``--reanalyse`` runs the analyses again on every run
 that ran (after an analysis gained a key), recording failures the same way.
+SIGTERM or Ctrl-C ends the sweep with its workers and their deck runs
+(mpirun, the LAMMPS ranks): nothing is left running, and the next sweep
+starts the interrupted runs afresh.
 """
 
 from __future__ import annotations
@@ -33,14 +36,16 @@ import argparse
 import json
 import os
 import shutil
+import signal
 import sys
 import time
 from concurrent.futures import ProcessPoolExecutor, as_completed
+from contextlib import contextmanager
 from pathlib import Path
 
 from postprocess.io.output import write_atomic, write_csv, write_json
 from postprocess.registry import ANALYSES
-from workflows.deck_runner import PROJECT_ROOT, DeckError, run_deck, snapshot_decks
+from workflows.deck_runner import PROJECT_ROOT, DeckError, end_running_decks, run_deck, snapshot_decks
 from workflows.sweep_spec import AnalysisSpec, Spec, SpecError, load_spec
 
 __all__ = ["Spec", "SpecError", "analyse_run", "load_spec", "main", "run_point", "run_sweep"]
@@ -137,6 +142,37 @@ def reanalyse(spec: Spec, out: Path) -> int:
     return done
 
 
+def _end_worker(signum, frame) -> None:
+    end_running_decks()
+    os._exit(128 + signum)
+
+
+def _worker_init() -> None:
+    """A pool worker ends its deck run, and itself, on SIGTERM or SIGINT: a worker that only raised
+    would be handed the next run, and the deck's processes, in a group of their own, outlive it."""
+    for sig in (signal.SIGTERM, signal.SIGINT):
+        signal.signal(sig, _end_worker)
+
+
+@contextmanager
+def _workers_end_with_the_sweep(pool, futures):
+    """While the sweep waits: SIGTERM or SIGINT to it cancels the runs not started, ends the workers
+    (each ends its deck run, _worker_init) and exits with 128 + the signal."""
+    def stop(signum, frame):
+        for future in futures:
+            future.cancel()
+        for process in list((getattr(pool, "_processes", None) or {}).values()):    # (a ProcessPoolExecutor's)
+            process.terminate()
+        raise SystemExit(128 + signum)
+
+    previous = {sig: signal.signal(sig, stop) for sig in (signal.SIGTERM, signal.SIGINT)}
+    try:
+        yield
+    finally:
+        for sig, handler in previous.items():
+            signal.signal(sig, handler)
+
+
 def _executor(jobs: int):
     try:
         from mpi4py import MPI
@@ -146,7 +182,7 @@ def _executor(jobs: int):
             return MPIPoolExecutor()
     except ImportError:
         pass
-    return ProcessPoolExecutor(max_workers=jobs)
+    return ProcessPoolExecutor(max_workers=jobs, initializer=_worker_init)
 
 
 def write_index(spec: Spec, out: Path) -> list[dict]:
@@ -218,9 +254,10 @@ def run_sweep(spec: Spec, out: Path, jobs: int = 1, progress: bool = True,
         with _executor(jobs) as pool:
             futures = [pool.submit(run_point, deck, spec.preset, p, str(out / "runs" / spec.key(p)),
                                    spec.analyses, spec.key(p), root, spec.nprocs) for p in todo]
-            for _ in tqdm(as_completed(futures), total=len(futures), desc=spec.name,
-                          disable=not (progress and sys.stderr.isatty())):
-                pass
+            with _workers_end_with_the_sweep(pool, futures):
+                for _ in tqdm(as_completed(futures), total=len(futures), desc=spec.name,
+                              disable=not (progress and sys.stderr.isatty())):
+                    pass
     rows = write_index(spec, out)
     if spec.results is not None:    # the small committed product behind the scorecard
         spec.results.mkdir(parents=True, exist_ok=True)

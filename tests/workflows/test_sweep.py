@@ -278,3 +278,44 @@ def test_four_point_bidisperse_sweep_indexes_mu_and_gini(tmp_path):
 def test_shipped_specs_parse(spec):
     from workflows.sweep import load_spec
     assert len(load_spec(spec).points) > 0
+
+
+def processes_naming(text):
+    """Processes whose command line contains ``text``."""
+    found = []
+    for cmdline in Path("/proc").glob("[0-9]*/cmdline"):
+        try:
+            if text in cmdline.read_bytes().replace(b"\0", b" ").decode(errors="replace"):
+                found.append(int(cmdline.parent.name))
+        except OSError:
+            pass
+    return found
+
+
+@pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGINT])
+def test_a_stopped_sweep_leaves_no_run_behind(tmp_path, sig):
+    # slow points (dt 2e-9) on 2 workers, each under mpirun on 2 ranks
+    spec = write_spec(tmp_path, "nprocs = 2\n" + FOUR + "\n[fixed]\ndt = 2e-9\n")
+    out = tmp_path / "out"
+    proc = subprocess.Popen([sys.executable, "-m", "workflows.sweep", str(spec), "--out", str(out), "--jobs", "2"],
+                            cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.time() + 60
+    while time.time() < deadline and len([p for p in processes_naming(str(out / "runs")) if p != proc.pid]) < 4:
+        time.sleep(0.05)
+    assert len(processes_naming(str(out / "runs"))) >= 4, "two runs, each with mpirun and its ranks, must be running"
+    proc.send_signal(sig)
+    assert proc.wait(timeout=60) == 128 + sig
+    deadline = time.time() + 10
+    while time.time() < deadline and processes_naming(str(out / "runs")):
+        time.sleep(0.1)
+    assert processes_naming(str(out / "runs")) == []
+    assert not list(out.glob("runs/*/products.json"))
+
+
+def test_a_deck_past_its_timeout_leaves_no_process_behind(tmp_path):
+    from workflows.deck_runner import run_deck
+
+    out = tmp_path / "slow"
+    with pytest.raises(subprocess.TimeoutExpired):
+        run_deck(DECK, out, {"dt": 2e-9}, nprocs=2, timeout=3)
+    assert processes_naming(str(out)) == []
