@@ -123,6 +123,7 @@ def test_tiny_psm_without_matrix_has_zero_row_forces(out):
     (CHUTE, {"cap_packing": 0.9}, "chute: -var cap_packing must be in (0, 0.74], got 0.9"),
     (CHUTE, {"retard": 2}, "chute: -var retard must be 0 or 1, got 2"),
     (CHUTE, {"settle_only": 3}, "chute: -var settle_only must be 0 or 1, got 3"),
+    (CHUTE, {"force_sum": "stock"}, "chute: -var force_sum must be plugin or reduce, got stock"),
     (CHUTE, {"damping_model": "tsuji"},
      "chute: -var damping_model must be coeff_restitution or mass_velocity, got tsuji"),
     (CHUTE, {"start_in": "/nonexistent/start.data"}, "chute: -var start_in /nonexistent/start.data: no such file"),
