@@ -56,10 +56,12 @@ def measure(preset: str, nprocs: int, out_root: Path, reuse: bool = False, **var
         except DeckError as error:
             reason = next((l for l in reversed(error.output.splitlines()) if l.startswith("ERROR")), "failed")
             return {**variables, "failed": reason}
-    wall = float(json.loads((out / "run.json").read_text())["wall_s"])
+    record = json.loads((out / "run.json").read_text())
+    wall = float(record["wall_s"])
     initial, final = read_last(out / "dump.initial"), read_last(out / "dump.final")
     runout = Runout(flow_axis="x", vertical_axis="y").run([initial, final]).results
-    return {**variables, "wall_s": wall, "mu_global": runout.mu_global, "mu_body": runout.mu_body,
+    return {**variables, "wall_s": wall, "git_revision": record.get("git_revision"),
+            "mu_global": runout.mu_global, "mu_body": runout.mu_body,
             "runaway_count": runout.runaway_count, "bed_overlap_final": deepest_bed_overlap(final),
             "t_end": final.time}
 
@@ -115,7 +117,7 @@ def main(argv=None) -> int:
     print(f"\n{caption}\n" + "\n".join(table), flush=True)
     command = (f"python bench/bench_bidisperse_error.py --preset {args.preset} --np {args.np} "
                f"--seeds {args.seeds} --jobs {args.jobs}")
-    write_table(args.table, caption, table, command)
+    write_table(args.table, caption, table, command, [r["git_revision"] for r in ok if r.get("git_revision")])
     args.out.mkdir(parents=True, exist_ok=True)
     (args.out.parent / "bidisperse_error.json").write_text(json.dumps({"rows": rows, "scatter": scatter}, indent=2))
     return 0

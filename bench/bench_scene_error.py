@@ -79,7 +79,8 @@ def measure(scene: str, preset: str, kn: float, dt_factor: int, nprocs: int, out
     fn, _ = decompose(force, spec["normal"](spec["fixed"]["angle"]))
     k = int(np.argmax(fn))
     last = read_last(out / "dump.flow")
-    row.update(wall_s=float(record["wall_s"]), peak_normal=float(fn[k]),
+    row.update(wall_s=float(record["wall_s"]), git_revision=record.get("git_revision"),
+               peak_normal=float(fn[k]),
                time_of_peak=float(table["time"][k]), natoms_end=int(last.natoms))
     if spec["runout"]:
         row["runout"] = float(np.percentile(last["x"], 99))
@@ -132,7 +133,8 @@ def main(argv=None) -> int:
         table = relative(rows, spec["runout"])
         print(f"\n{caption}\n" + "\n".join(table) + "\n", flush=True)
         command = f"python bench/bench_scene_error.py --scene {scene} --preset {args.preset} --np {args.np}"
-        write_table(args.table_dir / f"bench_scene_error_{scene}.md", caption, table, command)
+        write_table(args.table_dir / f"bench_scene_error_{scene}.md", caption, table, command,
+                    [r["git_revision"] for r in rows if r.get("git_revision")])
     return 0
 
 
