@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from workflows.chute_geometry import ChuteGeometry
-from workflows.chute_mesh import (arc_facets, bed_profile, chute_meshes, facet_normal, largest_bed_deviation, read_stl,
+from workflows.chute_mesh import (arc_facets, chute_meshes, facet_normal, largest_bed_deviation, read_stl,
                                   write_meshes)
 
 
