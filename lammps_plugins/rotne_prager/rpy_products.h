@@ -15,6 +15,11 @@
 
 namespace RPY {
 
+// s2 / 3 as a product: a division is the costliest operation of the far-field
+// loops (with the square root), and without -freciprocal-math the compiler
+// keeps x / 3.0 as one. The product differs from the quotient by at most an ulp.
+constexpr double THIRD = 1.0 / 3.0;
+
 // Structure-of-arrays copy of a free-space system for the vectorised loop.
 struct Columns {
   std::vector<double> x, y, z, a, fx, fy, fz;
@@ -54,7 +59,7 @@ inline void far_sum(const Columns &c, int begin, int end, double xi, double yi, 
     const double inv_r = std::sqrt(inv_r2);
     const double s2 = (ai2 + A[j] * A[j]) * inv_r2;
     const double pre = near ? 0.0 : k * inv_r;
-    const double c_id = pre * (1.0 + s2 / 3.0);
+    const double c_id = pre * (1.0 + s2 * THIRD);
     const double c_rr = pre * (1.0 - s2) * inv_r2 * (dx * FX[j] + dy * FY[j] + dz * FZ[j]);
     vx += c_id * FX[j] + c_rr * dx;
     vy += c_id * FY[j] + c_rr * dy;
@@ -110,7 +115,7 @@ inline void wall_far_sum(const System &s, const Columns &c, const WallColumns &w
     const double inv_r = std::sqrt(inv_r2);
     const double s2 = (ai2 + aj * aj) * inv_r2;
     const double pre = k_free * inv_r;
-    const double c_id = pre * (1.0 + s2 / 3.0);
+    const double c_id = pre * (1.0 + s2 * THIRD);
     const double c_rr = pre * (1.0 - s2) * inv_r2 * (dx * fx + dy * fy + dz * fz);
     double ux = c_id * fx + c_rr * dx, uy = c_id * fy + c_rr * dy, uz = c_id * fz + c_rr * dz;
     // Swan-Brady image correction (see wall_pair_correction)
@@ -272,7 +277,7 @@ template <bool Planar> void product_symmetric_pass(const System &s, const Column
       const double inv_r = std::sqrt(inv_r2);
       const double s2 = (ai2 + A[j] * A[j]) * inv_r2;
       const double pre = far * k * inv_r;
-      const double c_id = pre * (1.0 + s2 / 3.0);
+      const double c_id = pre * (1.0 + s2 * THIRD);
       const double c_rr = pre * (1.0 - s2) * inv_r2;
       const double pj = c_rr * (Planar ? dx * FX[j] + dy * FY[j] : dx * FX[j] + dy * FY[j] + dz * FZ[j]);
       const double pi = c_rr * (Planar ? dx * fxi + dy * fyi : dx * fxi + dy * fyi + dz * fzi);
