@@ -77,16 +77,22 @@ def run_deck(deck: str | Path, out: str | Path, variables: dict | None = None,
     return DeckRun(out=out, output=output)
 
 
+def _stat_fields(stat: Path) -> list[str] | None:
+    """The fields of /proc/PID/stat after "pid (comm) ": state, ppid, ...; None once PID has ended."""
+    try:
+        text = stat.read_text()
+    except OSError:
+        return None
+    return text[text.rindex(")") + 2:].split()
+
+
 def _descendants(pid: int) -> list[int]:
     """The processes below ``pid`` (children, their children, ...), from /proc."""
     children: dict[int, list[int]] = {}
     for stat in Path("/proc").glob("[0-9]*/stat"):
-        try:
-            text = stat.read_text()
-        except OSError:    # ended while we looked
-            continue
-        fields = text[text.rindex(")") + 2:].split()    # after "pid (comm) "
-        children.setdefault(int(fields[1]), []).append(int(stat.parent.name))
+        fields = _stat_fields(stat)
+        if fields is not None:
+            children.setdefault(int(fields[1]), []).append(int(stat.parent.name))
     found, todo = [], [pid]
     while todo:
         for child in children.get(todo.pop(), []):
@@ -95,38 +101,40 @@ def _descendants(pid: int) -> list[int]:
     return found
 
 
+def _alive(pid: int) -> bool:
+    """Running (a zombie waiting for its reaper is not)."""
+    fields = _stat_fields(Path(f"/proc/{pid}/stat"))
+    return fields is not None and fields[0] != "Z"
+
+
 def end_process_tree(proc: subprocess.Popen, grace: float = 5.0) -> None:
-    """SIGTERM to ``proc`` and every process below it, SIGKILL to those left after ``grace`` seconds;
-    ``proc`` is reaped. The tree is read first: a child whose parent ends is handed to init."""
+    """SIGTERM to ``proc`` and every process below it, SIGKILL to those still running after ``grace``
+    seconds; ``proc`` is reaped. The tree is read first: a child whose parent ends is handed to init."""
     tree = [proc.pid] + _descendants(proc.pid)
-    for sig in (signal.SIGTERM, signal.SIGKILL):
-        for pid in tree:
-            try:
-                os.kill(pid, sig)
-            except ProcessLookupError:
-                pass
-        if sig == signal.SIGTERM:
-            try:
-                proc.communicate(timeout=grace)
-            except subprocess.TimeoutExpired:
-                pass
-            deadline = time.monotonic() + grace
-            while time.monotonic() < deadline and any(_alive(pid) for pid in tree[1:]):
-                time.sleep(0.05)
+    for pid in tree:
+        _signal(pid, signal.SIGTERM)
+    try:
+        proc.communicate(timeout=grace)
+    except subprocess.TimeoutExpired:
+        pass
+    deadline = time.monotonic() + grace
+    while time.monotonic() < deadline and any(_alive(pid) for pid in tree[1:]):
+        time.sleep(0.05)
+    for pid in tree:
+        if _alive(pid):
+            _signal(pid, signal.SIGKILL)
     proc.wait()
 
 
-def _alive(pid: int) -> bool:
-    """Running (a zombie waiting for its reaper is not)."""
+def _signal(pid: int, sig: int) -> None:
     try:
-        text = Path(f"/proc/{pid}/stat").read_text()
-    except OSError:
-        return False
-    return text[text.rindex(")") + 2:].split()[0] != "Z"
+        os.kill(pid, sig)
+    except ProcessLookupError:
+        pass
 
 
 def end_running_decks() -> None:
-    """End every deck run of this process, with its process group (a signal handler's last act
+    """End every deck run of this process, with its process tree (a signal handler's last act
     before the process exits: workflows/sweep.py's pool workers)."""
     for proc in list(_RUNNING):
         end_process_tree(proc)

@@ -149,7 +149,7 @@ def _end_worker(signum, frame) -> None:
 
 def _worker_init() -> None:
     """A pool worker ends its deck run, and itself, on SIGTERM or SIGINT: a worker that only raised
-    would be handed the next run, and the deck's processes, in a group of their own, outlive it."""
+    would be handed the next run by the pool, and an orphaned deck run would go on."""
     for sig in (signal.SIGTERM, signal.SIGINT):
         signal.signal(sig, _end_worker)
 
