@@ -4,7 +4,9 @@ Runs the same restart with and without the fix, alternating, several times
 in one session and prints the loop times and their ratio (min over repeats,
 the least disturbed measurement on a shared machine). Two argument sets are
 timed: CS5's rows (only the ball-wall set reads speeds) and a worst case in
-which both sets read the relative and shear speeds.
+which both sets read the relative and shear speeds, each with the pair
+contacts read from the pair style's touch flags (pair_contacts touch, the
+default) and swept by the fix itself (pair_contacts sweep).
 
     python bench/bench_rotation_retard.py [--steps N] [--repeats R] [--np P]
 """
@@ -24,12 +26,16 @@ sys.path.insert(0, str(ROOT))
 from workflows.deck_runner import lmp_command  # noqa: E402
 
 DECK = ROOT / "bench" / "in.chute_retard"
-CASES = {
+SETS = {
     "CS5 rows": "bb zeta 0 kv 0 lambda 0.002 vstart 0 vstop 0 "
                 "bw zeta 0 kv 0.005 lambda 0 vstart 3.0 vstop 0.1",
     "all speeds": "bb zeta 0 kv 0.005 lambda 0.002 vstart 0.1 vstop 0.02 "
                   "bw zeta 0 kv 0.005 lambda 0 vstart 3.0 vstop 0.1",
 }
+# each set with the pair contacts from the pair style's touch flags (the
+# default) and from the fix's own sweep of the pair list (the same contacts)
+CASES = {f"{name}{label}": f"{rows} pair_contacts {how}" for name, rows in SETS.items()
+         for label, how in (("", "touch"), (", sweep", "sweep"))}
 
 
 def loop_time(variables: dict, nprocs: int) -> float:
@@ -62,11 +68,11 @@ def main(argv=None) -> int:
     atom_steps = 32000 * args.steps / ref / 1e6
     print(f"\n{args.steps} steps, {args.np} rank(s), min of {args.repeats} runs; "
           f"baseline {ref:.3f} s ({atom_steps:.1f} M atom-steps/s)")
-    print(f"{'case':<14} {'loop time [s]':>14} {'ratio':>7} {'added':>7}")
-    print(f"{'without fix':<14} {ref:>14.3f} {1.0:>7.3f} {'':>7}")
+    print(f"{'case':<19} {'loop time [s]':>14} {'ratio':>7} {'added':>7}")
+    print(f"{'without fix':<19} {ref:>14.3f} {1.0:>7.3f} {'':>7}")
     for name in CASES:
         t = min(times[name])
-        print(f"{name:<14} {t:>14.3f} {t / ref:>7.3f} {100 * (t / ref - 1):>6.1f}%")
+        print(f"{name:<19} {t:>14.3f} {t / ref:>7.3f} {100 * (t / ref - 1):>6.1f}%")
     return 0
 
 

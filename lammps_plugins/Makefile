@@ -11,7 +11,7 @@ CXXFLAGS := -std=c++17 -O2 -fPIC -DLAMMPS_SMALLBIG -Wall -Wextra -Wno-unused-par
             -Icommon -I$(LMPINC) -I$(VENV)/include -I$(BUILD)
 
 PLUGINS := $(BUILD)/rotationretardplugin.so $(BUILD)/rotnepragerplugin.so $(BUILD)/waltonbraunplugin.so \
-           $(BUILD)/regionsplugin.so $(BUILD)/wallforceplugin.so
+           $(BUILD)/regionsplugin.so $(BUILD)/wallforceplugin.so $(BUILD)/granularhookeplugin.so
 
 all: $(PLUGINS)
 
@@ -26,6 +26,7 @@ COMMON_SRC := common/fix_peratom_store.cpp
 COMMON_H   := $(wildcard common/*.h)
 
 ROTATION_RETARD_SRC := rotation_retard/fix_rotation_retard.cpp rotation_retard/fix_rotation_retard_sums.cpp \
+                       rotation_retard/pair_touch_flags.cpp \
                        rotation_retard/rotation_retard_plugin.cpp $(COMMON_SRC)
 $(BUILD)/rotationretardplugin.so: $(ROTATION_RETARD_SRC) rotation_retard/*.h $(COMMON_H) $(BUILD)/lammps_version.h
 	$(CXX) $(CXXFLAGS) -shared -o $@.tmp $(ROTATION_RETARD_SRC) && mv $@.tmp $@
@@ -49,6 +50,11 @@ $(BUILD)/regionsplugin.so: $(REGIONS_SRC) regions/*.h $(COMMON_H) $(BUILD)/lammp
 WALL_FORCE_SRC := wall_force/compute_wall_gran_force.cpp wall_force/wall_force_plugin.cpp
 $(BUILD)/wallforceplugin.so: $(WALL_FORCE_SRC) wall_force/*.h $(COMMON_H) $(BUILD)/lammps_version.h
 	$(CXX) $(CXXFLAGS) -O3 -shared -o $@.tmp $(WALL_FORCE_SRC) && mv $@.tmp $@
+
+GRANULAR_HOOKE_SRC := granular_hooke/pair_granular_hooke.cpp granular_hooke/granular_hooke_plugin.cpp
+# (no -march=native or -ffast-math: the contact must round as pair granular's does)
+$(BUILD)/granularhookeplugin.so: $(GRANULAR_HOOKE_SRC) granular_hooke/*.h $(COMMON_H) $(BUILD)/lammps_version.h
+	$(CXX) $(CXXFLAGS) -O3 -shared -o $@.tmp $(GRANULAR_HOOKE_SRC) && mv $@.tmp $@
 
 # The RPY kernels as a plain shared library, for tests against pygrpy (ctypes).
 $(BUILD)/librpykernel.so: rotne_prager/rpy_capi.cpp rotne_prager/*.h

@@ -13,6 +13,7 @@
 #include "neigh_list.h"
 #include "neighbor.h"
 #include "update.h"
+#include "utils.h"
 
 #include "plugin_args.h"
 
@@ -45,7 +46,7 @@ static StoreLayout retard_layout()
 
 FixRotationRetard::FixRotationRetard(LAMMPS *lmp, int narg, char **arg) :
     FixPerAtomStore(lmp, narg, arg, retard_layout()), bb_reads_speeds(true), bw_reads_speeds(true),
-    speeds_used(true), list(nullptr), nmax_sums(0), sums(nullptr), speed_flag(nullptr),
+    speeds_used(true), list(nullptr), pair_contacts(PairContacts::AUTO), from_touch(false), nmax_sums(0), sums(nullptr), speed_flag(nullptr),
     local_rolling(0.0), local_contacts(0.0),
     local_group(0.0), local_removed(0.0), vector_reduced(false), global_vector{0.0, 0.0, 0.0}
 {
@@ -74,9 +75,20 @@ FixRotationRetard::FixRotationRetard(LAMMPS *lmp, int narg, char **arg) :
                    narg - iarg - 2);
       for (long k = 0; k < n; k++) wall_ids.emplace_back(arg[iarg + 2 + k]);
       iarg += 2 + static_cast<int>(n);
+    } else if (strcmp(arg[iarg], "pair_contacts") == 0) {
+      if (iarg + 1 >= narg)
+        error->all(FLERR, "Fix rotation/retard: keyword 'pair_contacts' needs auto, touch or sweep");
+      const char *how = arg[iarg + 1];
+      if (strcmp(how, "auto") == 0) pair_contacts = PairContacts::AUTO;
+      else if (strcmp(how, "touch") == 0) pair_contacts = PairContacts::TOUCH;
+      else if (strcmp(how, "sweep") == 0) pair_contacts = PairContacts::SWEEP;
+      else
+        error->all(FLERR, "Fix rotation/retard: pair_contacts must be auto, touch or sweep, got '{}'",
+                   how);
+      iarg += 2;
     } else {
-      error->all(FLERR, "Fix rotation/retard: unknown keyword '{}' (expected bb, bw or walls)",
-                 arg[iarg]);
+      error->all(FLERR, "Fix rotation/retard: unknown keyword '{}' (expected bb, bw, walls or "
+                 "pair_contacts)", arg[iarg]);
     }
   }
   if (!have_bb) error->all(FLERR, "Fix rotation/retard: missing ball-ball parameter set 'bb'");
@@ -159,8 +171,22 @@ void FixRotationRetard::init()
                  "the 'contacts' keyword to it", wid);
     walls.push_back(wall);
   }
-  // a half, size-aware list; identical to the granular pair's, so LAMMPS copies it
-  neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_HISTORY);
+  from_touch = false;
+  if (pair_contacts != PairContacts::SWEEP) {
+    const std::string why_not = touch.attach(lmp);
+    from_touch = why_not.empty();
+    if (!from_touch && pair_contacts == PairContacts::TOUCH)
+      error->all(FLERR, "Fix rotation/retard: pair_contacts touch cannot read the pair style's "
+                 "touch flags: {}", why_not);
+    if (!from_touch && comm->me == 0)
+      utils::logmesg(lmp, "fix rotation/retard: pair contacts from a sweep of the pair list ({})\n",
+                     why_not);
+  }
+  if (from_touch && comm->me == 0)
+    utils::logmesg(lmp, "fix rotation/retard: pair contacts from pair style {}'s touch flags\n",
+                   force->pair_style);
+  // the sweep: a half, size-aware list; identical to the granular pair's, so LAMMPS copies it
+  if (!from_touch) neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_HISTORY);
   build_tables();
 }
 

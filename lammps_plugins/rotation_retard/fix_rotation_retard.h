@@ -10,6 +10,7 @@
 #define GRANULAR_AVALANCHES_FIX_ROTATION_RETARD_H
 
 #include "fix_peratom_store.h"
+#include "pair_touch_flags.h"
 #include "retard_law.h"
 
 #include <string>
@@ -47,7 +48,15 @@ class FixRotationRetard : public FixPerAtomStore {
   bool speeds_used;                           // either set does
   std::vector<std::string> wall_ids;
   std::vector<Fix *> walls;
-  class NeighList *list;
+  class NeighList *list;    // the sweep's own copy of the pair list (pair_contacts sweep)
+
+  // Where the pair contacts come from: the pair style's touch flags (TOUCH),
+  // a sweep of the pair list for overlaps (SWEEP), or the first where the
+  // pair style keeps them (AUTO, the default). The counts are the same.
+  enum class PairContacts { AUTO, TOUCH, SWEEP };
+  PairContacts pair_contacts;
+  PairTouchFlags touch;
+  bool from_touch;    // this run reads the touch flags
 
   // per-atom sums over contacts [COUNT, VREL, VSHEAR], owned + ghost (reverse comm)
   enum { COUNT, VREL, VSHEAR, NSUMS };
@@ -63,6 +72,7 @@ class FixRotationRetard : public FixPerAtomStore {
   void parse_set(const char *name, int &iarg, int narg, char **arg, RetardLaw::Params &p);
   void start_sums_with_walls();
   void accumulate_pair_contacts();
+  template <bool FROM_TOUCH> void accumulate_pairs(class NeighList *pairs, int **touch_flags);
   void build_tables();
   void evaluate(bool apply);
 };

@@ -7,6 +7,7 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "error.h"
 #include "force.h"
 #include "neigh_list.h"
 
@@ -17,12 +18,32 @@
 
 using namespace LAMMPS_NS;
 
-// Sum over overlapping neighbour pairs of the contact count and, where the
-// parameter set of either atom reads them, the centre relative speed
-// |v_i - v_j| and the shear speed at the contact point. Skipping the speeds
-// where no set reads them (e.g. the ball-ball rows of Table 2) is what keeps
-// this loop cheap next to the pair style's own.
+// Sum over pairs in contact of the contact count and, where the parameter
+// set of either atom reads them, the centre relative speed |v_i - v_j| and
+// the shear speed at the contact point. Skipping the speeds where no set
+// reads them (e.g. the ball-ball rows of Table 2) is what keeps this loop
+// cheap next to the pair style's own.
+//
+// Which pairs are in contact: the pair style's touch flags, set on this
+// step's force call (FROM_TOUCH), or r_ij < r_i + r_j tested here; the same
+// pairs, since positions do not change between the force call and the end
+// of the step. The flags spare the distance of every pair not in contact,
+// most of a list that reaches a skin beyond the contact distance.
 void FixRotationRetard::accumulate_pair_contacts()
+{
+  if (from_touch) {
+    int **flags = nullptr;
+    if (!touch.flags(atom, flags))
+      error->one(FLERR, "Fix rotation/retard: the touch flags of pair style {} no longer match "
+                 "this rank's atoms; rerun with pair_contacts sweep", force->pair_style);
+    accumulate_pairs<true>(touch.list(), flags);
+  } else {
+    accumulate_pairs<false>(list, nullptr);
+  }
+}
+
+template <bool FROM_TOUCH>
+void FixRotationRetard::accumulate_pairs(NeighList *pairs, int **touch_flags)
 {
   double **x = atom->x, **v = atom->v, **omega = atom->omega;
   double *radius = atom->radius;
@@ -31,24 +52,40 @@ void FixRotationRetard::accumulate_pair_contacts()
   const bool any_speeds = speeds_used;
   double *flat = nmax_sums ? &sums[0][0] : nullptr;    // contiguous rows: no pointer chase per j
 
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
-    const int *jlist = list->firstneigh[i];
-    const int jnum = list->numneigh[i];
+  for (int ii = 0; ii < pairs->inum; ii++) {
+    const int i = pairs->ilist[ii];
+    const int *jlist = pairs->firstneigh[i];
+    const int *touching = FROM_TOUCH ? touch_flags[i] : nullptr;
+    const int jnum = pairs->numneigh[i];
     const double xi = x[i][0], yi = x[i][1], zi = x[i][2], ri = radius[i];
     const bool i_reads = any_speeds && speed_flag[i] != 0.0;
-    double count_i = 0.0, vrel_i = 0.0, vshear_i = 0.0;    // kept in registers
+    int count_i = 0;    // an integer: no floating-point add chain through the loop
+    double vrel_i = 0.0, vshear_i = 0.0;
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      const double dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2];
-      const double rsq = dx * dx + dy * dy + dz * dz;
-      const double radsum = ri + radius[j];
-      if (rsq >= radsum * radsum) continue;
-
       const bool to_j = newton_pair || j < nlocal;
-      count_i += 1.0;
-      if (to_j) flat[NSUMS * j + COUNT] += 1.0;
-      if (!i_reads && !(any_speeds && speed_flag[j] != 0.0)) continue;
+      double dx, dy, dz, rsq;
+      if (FROM_TOUCH) {
+        // Whether a neighbour touches is a coin toss to the branch predictor:
+        // the count is added without a branch (0 or 1), and only the pairs
+        // whose speeds are read, usually few, take one. (Ghosts carry speed
+        // flags only when a set reads speeds.)
+        const int t = touching[jj];
+        count_i += t;
+        if (to_j) flat[NSUMS * j + COUNT] += t;
+        if (!any_speeds) continue;
+        if (!(t & (i_reads | (speed_flag[j] > 0.0)))) continue;
+        dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2];
+        rsq = dx * dx + dy * dy + dz * dz;
+      } else {
+        dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2];
+        rsq = dx * dx + dy * dy + dz * dz;
+        const double radsum = ri + radius[j];
+        if (rsq >= radsum * radsum) continue;
+        count_i++;
+        if (to_j) flat[NSUMS * j + COUNT] += 1.0;
+        if (!i_reads && !(any_speeds && speed_flag[j] != 0.0)) continue;
+      }
 
       const double v_rel[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
       const double r = sqrt(rsq);

@@ -23,9 +23,9 @@ CASES = [
     (f"bb zeta 0 kv 0 lambda fast vstart 0 vstop 0 {BW}", {},
      "Fix rotation/retard: bb lambda expects a number or inf, got 'fast'"),
     (f"bb zeta 0 kv 0 lambda 0.1 vstart 0 vstop 0 omega 1 {BW}", {},
-     "Fix rotation/retard: unknown keyword 'omega' (expected bb, bw or walls)"),
+     "Fix rotation/retard: unknown keyword 'omega' (expected bb, bw, walls or pair_contacts)"),
     (f"{BB} {BW} damping 0.3", {},
-     "Fix rotation/retard: unknown keyword 'damping' (expected bb, bw or walls)"),
+     "Fix rotation/retard: unknown keyword 'damping' (expected bb, bw, walls or pair_contacts)"),
     (f"bb zeta 0 zeta 1 kv 0 lambda 0.1 vstart 0 vstop 0 {BW}", {},
      "Fix rotation/retard: bb zeta given twice"),
     (f"{BB} {BW} {BB}", {}, "Fix rotation/retard: parameter set 'bb' given twice"),
@@ -46,6 +46,16 @@ CASES = [
     (f"{BB} {BW} walls 1 wall_plain", {},
      "Fix rotation/retard: wall fix 'wall_plain' has no per-atom contact data; add the "
      "'contacts' keyword to it"),
+    (f"{BB} {BW} pair_contacts", {},
+     "Fix rotation/retard: keyword 'pair_contacts' needs auto, touch or sweep"),
+    (f"{BB} {BW} pair_contacts fast", {},
+     "Fix rotation/retard: pair_contacts must be auto, touch or sweep, got 'fast'"),
+    (f"{BB} {BW} pair_contacts touch", {"pair": "zero"},
+     "Fix rotation/retard: pair_contacts touch cannot read the pair style's touch flags: pair "
+     "style zero is not granular, granular/hooke, gran/hooke/history or gran/hertz/history"),
+    (f"{BB} {BW} pair_contacts touch", {"pair": "jkr"},
+     "Fix rotation/retard: pair_contacts touch cannot read the pair style's touch flags: pair "
+     "style granular keeps contacts beyond overlap"),
     (f"{BB} {BW}", {"style": "atomic"},
      "Fix rotation/retard requires per-atom radius, rmass and omega (atom_style sphere)"),
     (f"{BB} {BW}", {"comm": "no", "pair": "zero"},

@@ -1,0 +1,325 @@
+#include "pair_granular_hooke.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "update.h"
+#include "utils.h"
+
+#include "neigh_history_head.h"
+#include "plugin_args.h"
+
+#include <cmath>
+#include <cstring>
+#include <string>
+
+using namespace LAMMPS_NS;
+
+namespace {
+// The history fix is created in the constructor as a placeholder and made a
+// NEIGH_HISTORY fix at the first init, as pair granular does: it keeps its
+// place near the front of the fix list (before fixes that move atoms
+// between ranks), and a restart file's per-atom history finds it by this ID.
+const char HISTORY_ID[] = "NEIGH_HISTORY_GRANULAR_HOOKE";
+const char PLACEHOLDER_ID[] = "NEIGH_HISTORY_GRANULAR_HOOKE_DUMMY";
+constexpr int HISTORY_SIZE = 3;    // the tangential spring xi
+enum { KN, E_OR_GAMMA, KT, XT, MU, NGIVEN };
+}    // namespace
+
+PairGranularHooke::PairGranularHooke(LAMMPS *lmp) :
+    Pair(lmp), coeffs(nullptr), given(nullptr), history(nullptr), freeze_group_bit(0)
+{
+  single_enable = 0;
+  no_virial_fdotr_compute = 1;    // torques: the virial is tallied per contact
+  finitecutflag = 1;
+  restartinfo = 1;
+  beyond_contact = 0;
+  nondefault_history_transfer = 0;    // j's xi is -(i's xi)
+  modify->add_fix(fmt::format("{} all DUMMY", PLACEHOLDER_ID));
+}
+
+PairGranularHooke::~PairGranularHooke()
+{
+  if (history) modify->delete_fix(HISTORY_ID);
+  else if (modify->get_fix_by_id(PLACEHOLDER_ID)) modify->delete_fix(PLACEHOLDER_ID);
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+    memory->destroy(coeffs);
+    memory->destroy(given);
+  }
+}
+
+void PairGranularHooke::allocate()
+{
+  allocated = 1;
+  const int n = atom->ntypes + 1;
+  memory->create(setflag, n, n, "pair:setflag");
+  for (int i = 1; i < n; i++)
+    for (int j = i; j < n; j++) setflag[i][j] = 0;
+  memory->create(cutsq, n, n, "pair:cutsq");
+  coeffs = static_cast<HookeContact::Coeffs **>(memory->smalloc(sizeof(HookeContact::Coeffs *) * n,
+                                                                "pair:coeffs"));
+  coeffs[0] = static_cast<HookeContact::Coeffs *>(
+      memory->smalloc(sizeof(HookeContact::Coeffs) * n * n, "pair:coeffs"));
+  for (int i = 1; i < n; i++) coeffs[i] = coeffs[0] + i * n;
+  memory->create(given, n * n, NGIVEN + 1, "pair:given");
+}
+
+void PairGranularHooke::settings(int narg, char **)
+{
+  if (narg != 0)
+    error->all(FLERR, "Pair granular/hooke takes no settings: the model is given by pair_coeff");
+}
+
+// pair_coeff I J hooke kn e damping coeff_restitution|mass_velocity
+//            tangential linear_history kt xt mu
+// (damping and tangential in either order; both required)
+void PairGranularHooke::coeff(int narg, char **arg)
+{
+  const std::string what = "Pair granular/hooke";
+  if (narg < 5 || strcmp(arg[2], "hooke") != 0)
+    error->all(FLERR, "{}: pair_coeff expects I J hooke kn e damping coeff_restitution|"
+               "mass_velocity tangential linear_history kt xt mu", what);
+  if (!allocated) allocate();
+  double numbers[NGIVEN];
+  numbers[KN] = PluginArgs::number(error, what + ": hooke kn", arg[3]);
+  numbers[E_OR_GAMMA] = PluginArgs::number(error, what + ": hooke damping coefficient", arg[4]);
+  int damping = -1;
+  bool tangential = false;
+  for (int iarg = 5; iarg < narg;) {
+    if (strcmp(arg[iarg], "damping") == 0) {
+      if (iarg + 1 >= narg) error->all(FLERR, "{}: damping needs a model", what);
+      if (damping >= 0) error->all(FLERR, "{}: damping given twice", what);
+      if (strcmp(arg[iarg + 1], "coeff_restitution") == 0)
+        damping = HookeContact::COEFF_RESTITUTION;
+      else if (strcmp(arg[iarg + 1], "mass_velocity") == 0)
+        damping = HookeContact::MASS_VELOCITY;
+      else
+        error->all(FLERR, "{}: damping must be coeff_restitution or mass_velocity, got '{}' (use "
+                   "pair_style granular for the others)", what, arg[iarg + 1]);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "tangential") == 0) {
+      if (tangential) error->all(FLERR, "{}: tangential given twice", what);
+      if (iarg + 4 >= narg || strcmp(arg[iarg + 1], "linear_history") != 0)
+        error->all(FLERR, "{}: tangential must be linear_history kt xt mu (use pair_style "
+                   "granular for the others)", what);
+      numbers[KT] = PluginArgs::number(error, what + ": linear_history kt", arg[iarg + 2]);
+      numbers[XT] = PluginArgs::number(error, what + ": linear_history xt", arg[iarg + 3]);
+      numbers[MU] = PluginArgs::number(error, what + ": linear_history mu", arg[iarg + 4]);
+      tangential = true;
+      iarg += 5;
+    } else {
+      error->all(FLERR, "{}: keyword '{}' is not supported (only damping and tangential; use "
+                 "pair_style granular for rolling, twisting, heat, cutoffs or limit_damping)",
+                 what, arg[iarg]);
+    }
+  }
+  if (damping < 0)
+    error->all(FLERR, "{}: damping coeff_restitution or damping mass_velocity is required (pair "
+               "granular's default, viscoelastic, is not supported)", what);
+  if (!tangential) error->all(FLERR, "{}: tangential linear_history kt xt mu is required", what);
+  if (numbers[KN] < 0.0) error->all(FLERR, "{}: hooke kn must be >= 0, got {}", what, arg[3]);
+  if (damping == HookeContact::COEFF_RESTITUTION &&
+      !(numbers[E_OR_GAMMA] > 0.0 && numbers[E_OR_GAMMA] <= 1.0))
+    error->all(FLERR, "{}: the coefficient of restitution must be in (0, 1], got {}", what, arg[4]);
+  if (numbers[E_OR_GAMMA] < 0.0)
+    error->all(FLERR, "{}: hooke damping coefficient must be >= 0, got {}", what, arg[4]);
+  if (numbers[KT] <= 0.0) error->all(FLERR, "{}: linear_history kt must be > 0", what);
+  if (numbers[XT] < 0.0 || numbers[MU] < 0.0)
+    error->all(FLERR, "{}: linear_history xt and mu must be >= 0", what);
+
+  int ilo, ihi, jlo, jhi;
+  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
+  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+  int count = 0;
+  for (int i = ilo; i <= ihi; i++)
+    for (int j = MAX(jlo, i); j <= jhi; j++) {
+      set_coeffs(i, j, numbers, damping);
+      setflag[i][j] = 1;
+      count++;
+    }
+  if (count == 0) error->all(FLERR, "Incorrect args for pair coefficients");
+}
+
+void PairGranularHooke::set_coeffs(int i, int j, const double *numbers, int damping)
+{
+  HookeContact::Coeffs c;
+  c.kn = numbers[KN];
+  c.damping = damping;
+  c.damp = damping == HookeContact::COEFF_RESTITUTION
+      ? HookeContact::restitution_damping(numbers[E_OR_GAMMA])
+      : numbers[E_OR_GAMMA];
+  c.kt = numbers[KT];
+  c.xt = numbers[XT];
+  c.mu = numbers[MU];
+  coeffs[i][j] = coeffs[j][i] = c;
+  const int n = atom->ntypes + 1;
+  for (int k = 0; k < NGIVEN; k++) given[i * n + j][k] = given[j * n + i][k] = numbers[k];
+  given[i * n + j][NGIVEN] = given[j * n + i][NGIVEN] = damping;
+}
+
+void PairGranularHooke::init_style()
+{
+  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
+    error->all(FLERR, "Pair granular/hooke requires atom style sphere");
+  if (!comm->ghost_velocity)
+    error->all(FLERR, "Pair granular/hooke requires ghost atoms store velocity (comm_modify vel yes)");
+  if (force->pair != this)
+    error->all(FLERR, "Pair granular/hooke cannot be a pair_style hybrid sub-style: use pair_style "
+               "granular");
+  for (const char *style : {"^rigid", "^pour", "^deposit"})
+    if (!modify->get_fix_by_style(style).empty())
+      error->all(FLERR, "Pair granular/hooke does not support fix {} (rigid-body masses and "
+                 "particles inserted during a run): use pair_style granular", style + 1);
+  auto freezes = modify->get_fix_by_style("^freeze");
+  if (freezes.size() > 1) error->all(FLERR, "Pair granular/hooke: only one fix freeze is supported");
+  freeze_group_bit = freezes.empty() ? 0 : freezes[0]->groupbit;
+
+  neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_HISTORY);
+
+  if (!history) {
+    Fix *fix = modify->replace_fix(PLACEHOLDER_ID,
+                                   fmt::format("{} all NEIGH_HISTORY {}", HISTORY_ID, HISTORY_SIZE), 1);
+    NeighHistoryHead *head = NeighHistoryHead::of(fix);
+    if (!head || head->pair != nullptr || head->use_bit_flag != 1)
+      error->all(FLERR, "Pair granular/hooke: LAMMPS's neighbour-history fix does not have the "
+                 "layout of LAMMPS 22 Jul 2025 this plugin was written for");
+    head->pair = this;
+    history = fix;
+  }
+}
+
+double PairGranularHooke::init_one(int i, int j)
+{
+  if (!setflag[i][j])
+    error->all(FLERR, "Pair granular/hooke: no coefficients for types {} {} (this style does not "
+               "mix; give pair_coeff for every pair of types)", i, j);
+  // size lists are cut at the sum of the two radii (plus skin); this only bounds the ghost shell
+  double maxrad = 0.0;
+  for (int k = 0; k < atom->nlocal; k++) maxrad = MAX(maxrad, atom->radius[k]);
+  double all;
+  MPI_Allreduce(&maxrad, &all, 1, MPI_DOUBLE, MPI_MAX, world);
+  return 2.0 * all;
+}
+
+void PairGranularHooke::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+  // special-bond factors exist only in molecular systems; elsewhere every factor is 1
+  if (atom->molecular != Atom::ATOMIC) compute_pairs<true>();
+  else compute_pairs<false>();
+}
+
+template <bool SPECIAL>
+void PairGranularHooke::compute_pairs()
+{
+  double **x = atom->x, **v = atom->v, **f = atom->f, **omega = atom->omega,
+         **torque = atom->torque;
+  const double *radius = atom->radius, *rmass = atom->rmass;
+  const int *type = atom->type, *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const double *special_lj = force->special_lj;
+  const double dt = update->dt;
+  // the setup force call re-evaluates the step the history already holds
+  const bool advance = !update->setupflag;
+
+  NeighHistoryHead *head = NeighHistoryHead::of(history);
+  if (!head->matches(nlocal, atom->nghost) || head->pair != this)
+    error->one(FLERR, "Pair granular/hooke: the neighbour-history arrays do not match this rank's "
+               "atoms");
+  int **firsttouch = head->firstflag;
+  double **firsthistory = head->firstvalue;
+
+  const int inum = list->inum;
+  const int *ilist = list->ilist, *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+
+  HookeContact::Result out;
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const double xi = x[i][0], yi = x[i][1], zi = x[i][2], radi = radius[i];
+    const int itype = type[i];
+    const int *jlist = firstneigh[i];
+    int *touch = firsttouch[i];
+    double *allhistory = firsthistory[i];
+    const int jnum = numneigh[i];
+    for (int jj = 0; jj < jnum; jj++) {
+      int j = jlist[jj];
+      const double factor = SPECIAL ? special_lj[sbmask(j)] : 1.0;
+      if (SPECIAL && factor == 0.0) continue;    // as pair granular: excluded pairs untouched
+      j &= NEIGHMASK;
+      const double dx[3] = {xi - x[j][0], yi - x[j][1], zi - x[j][2]};
+      const double rsq = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
+      const double radsum = radi + radius[j];
+      double *xi_history = allhistory + HISTORY_SIZE * jj;
+      if (rsq >= radsum * radsum) {
+        // a pair that stopped touching forgets its spring (one that never
+        // touched has none: the history fix zeroes new pairs)
+        if (touch[jj]) {
+          touch[jj] = 0;
+          xi_history[0] = xi_history[1] = xi_history[2] = 0.0;
+        }
+        continue;
+      }
+      touch[jj] = 1;
+
+      double meff = rmass[i] * rmass[j] / (rmass[i] + rmass[j]);
+      if (mask[i] & freeze_group_bit) meff = rmass[j];
+      if (mask[j] & freeze_group_bit) meff = rmass[i];
+      HookeContact::contact(coeffs[itype][type[j]], dx, rsq, radi, radius[j], v[i], v[j], omega[i],
+                            omega[j], meff, dt, advance, xi_history, out);
+      for (int k = 0; k < 3; k++) {
+        const double fk = factor * out.force[k];
+        f[i][k] += fk;
+        torque[i][k] += factor * out.torque_i[k];
+        if (newton_pair || j < nlocal) {
+          f[j][k] -= fk;
+          torque[j][k] += factor * out.torque_j[k];
+        }
+      }
+      if (evflag)
+        ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, factor * out.force[0],
+                     factor * out.force[1], factor * out.force[2], dx[0], dx[1], dx[2]);
+    }
+  }
+}
+
+void PairGranularHooke::write_restart(FILE *fp)
+{
+  const int n = atom->ntypes + 1;
+  for (int i = 1; i < n; i++)
+    for (int j = i; j < n; j++) {
+      fwrite(&setflag[i][j], sizeof(int), 1, fp);
+      if (setflag[i][j]) fwrite(given[i * n + j], sizeof(double), NGIVEN + 1, fp);
+    }
+}
+
+void PairGranularHooke::read_restart(FILE *fp)
+{
+  allocate();
+  const int n = atom->ntypes + 1;
+  const int me = comm->me;
+  for (int i = 1; i < n; i++)
+    for (int j = i; j < n; j++) {
+      if (me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
+      MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
+      if (!setflag[i][j]) continue;
+      double numbers[NGIVEN + 1];
+      if (me == 0) utils::sfread(FLERR, numbers, sizeof(double), NGIVEN + 1, fp, nullptr, error);
+      MPI_Bcast(numbers, NGIVEN + 1, MPI_DOUBLE, 0, world);
+      set_coeffs(i, j, numbers, static_cast<int>(numbers[NGIVEN]));
+    }
+}
+
+double PairGranularHooke::memory_usage()
+{
+  const double n = atom->ntypes + 1;
+  return Pair::memory_usage() + n * n * (sizeof(HookeContact::Coeffs) + (NGIVEN + 1) * sizeof(double));
+}

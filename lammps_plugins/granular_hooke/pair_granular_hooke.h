@@ -1,0 +1,44 @@
+/* pair_style granular/hooke: LAMMPS's pair_style granular restricted to the
+ * model the study-001 decks use (hooke normal, coeff_restitution or
+ * mass_velocity damping, linear_history tangential with Coulomb friction),
+ * with the contact law inlined (hooke_contact.h) instead of reached through
+ * the sub-model objects of pair granular. Same pair_coeff syntax for that
+ * subset, same contact history (LAMMPS's own FixNeighHistory, which carries
+ * it through exchanges, ranks and restarts), same touch flags (read by fix
+ * rotation/retard). See doc/pair_granular_hooke.rst. */
+
+#ifndef GRANULAR_AVALANCHES_PAIR_GRANULAR_HOOKE_H
+#define GRANULAR_AVALANCHES_PAIR_GRANULAR_HOOKE_H
+
+#include "pair.h"
+
+#include "hooke_contact.h"
+
+namespace LAMMPS_NS {
+
+class PairGranularHooke : public Pair {
+ public:
+  PairGranularHooke(class LAMMPS *);
+  ~PairGranularHooke() override;
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double init_one(int, int) override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  double memory_usage() override;
+
+ private:
+  HookeContact::Coeffs **coeffs;    // per type pair
+  double **given;                   // the pair_coeff numbers as written: kn e|gamma kt xt mu
+  class Fix *history;               // FixNeighHistory, 3 values per contact
+  int freeze_group_bit;
+  void allocate();
+  void set_coeffs(int i, int j, const double *numbers, int damping);
+  template <bool SPECIAL> void compute_pairs();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
