@@ -13,6 +13,7 @@
 
 #include "neigh_history_head.h"
 #include "plugin_args.h"
+#include "size_list_cutoff.h"
 
 #include <cmath>
 #include <cstring>
@@ -200,12 +201,7 @@ double PairGranularHooke::init_one(int i, int j)
   if (!setflag[i][j])
     error->all(FLERR, "Pair granular/hooke: no coefficients for types {} {} (this style does not "
                "mix; give pair_coeff for every pair of types)", i, j);
-  // size lists are cut at the sum of the two radii (plus skin); this only bounds the ghost shell
-  double maxrad = 0.0;
-  for (int k = 0; k < atom->nlocal; k++) maxrad = MAX(maxrad, atom->radius[k]);
-  double all;
-  MPI_Allreduce(&maxrad, &all, 1, MPI_DOUBLE, MPI_MAX, world);
-  return 2.0 * all;
+  return twice_the_largest_radius(atom, world);
 }
 
 void PairGranularHooke::compute(int eflag, int vflag)

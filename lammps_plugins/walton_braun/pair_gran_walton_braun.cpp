@@ -13,6 +13,7 @@
 #include "utils.h"
 
 #include "contact_kinematics.h"
+#include "size_list_cutoff.h"
 #include "walton_braun_args.h"
 
 #include <cmath>
@@ -121,12 +122,7 @@ void PairGranWaltonBraun::init_style()
 
 double PairGranWaltonBraun::init_one(int i, int j)
 {
-  // size lists cut at the sum of the two radii; this only bounds the ghost shell
-  double maxrad = 0.0;
-  for (int k = 0; k < atom->nlocal; k++) maxrad = MAX(maxrad, atom->radius[k]);
-  double all;
-  MPI_Allreduce(&maxrad, &all, 1, MPI_DOUBLE, MPI_MAX, world);
-  return 2.0 * all;
+  return twice_the_largest_radius(atom, world);
 }
 
 void PairGranWaltonBraun::compute(int eflag, int vflag)
