@@ -160,9 +160,10 @@ void PairGranularHooke::set_coeffs(int i, int j, const double *numbers, int damp
   c.xt = numbers[XT];
   c.mu = numbers[MU];
   coeffs[i][j] = coeffs[j][i] = c;
-  const int n = atom->ntypes + 1;
-  for (int k = 0; k < NGIVEN; k++) given[i * n + j][k] = given[j * n + i][k] = numbers[k];
-  given[i * n + j][NGIVEN] = given[j * n + i][NGIVEN] = damping;
+  // as written, for restart files (i <= j: the pairs write_restart visits)
+  double *row = given[i * (atom->ntypes + 1) + j];
+  for (int k = 0; k < NGIVEN; k++) row[k] = numbers[k];
+  row[NGIVEN] = damping;
 }
 
 void PairGranularHooke::init_style()

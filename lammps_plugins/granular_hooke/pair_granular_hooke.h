@@ -31,7 +31,8 @@ class PairGranularHooke : public Pair {
 
  private:
   HookeContact::Coeffs **coeffs;    // per type pair
-  double **given;                   // the pair_coeff numbers as written: kn e|gamma kt xt mu
+  double **given;    // per type pair i <= j (row i*(ntypes+1)+j): kn, e or gamma, kt, xt, mu
+                     // as written, then the damping model; what restart files keep
   class Fix *history;               // FixNeighHistory, 3 values per contact
   int freeze_group_bit;
   void allocate();

@@ -46,8 +46,8 @@ static StoreLayout retard_layout()
 
 FixRotationRetard::FixRotationRetard(LAMMPS *lmp, int narg, char **arg) :
     FixPerAtomStore(lmp, narg, arg, retard_layout()), bb_reads_speeds(true), bw_reads_speeds(true),
-    speeds_used(true), list(nullptr), pair_contacts(PairContacts::AUTO), from_touch(false), nmax_sums(0), sums(nullptr), speed_flag(nullptr),
-    local_rolling(0.0), local_contacts(0.0),
+    speeds_used(true), list(nullptr), pair_contacts(PairContacts::AUTO), from_touch(false),
+    nmax_sums(0), sums(nullptr), speed_flag(nullptr), local_rolling(0.0), local_contacts(0.0),
     local_group(0.0), local_removed(0.0), vector_reduced(false), global_vector{0.0, 0.0, 0.0}
 {
   if (!atom->radius_flag || !atom->omega_flag || !atom->rmass_flag)
@@ -171,20 +171,17 @@ void FixRotationRetard::init()
                  "the 'contacts' keyword to it", wid);
     walls.push_back(wall);
   }
-  from_touch = false;
-  if (pair_contacts != PairContacts::SWEEP) {
-    const std::string why_not = touch.attach(lmp);
-    from_touch = why_not.empty();
-    if (!from_touch && pair_contacts == PairContacts::TOUCH)
-      error->all(FLERR, "Fix rotation/retard: pair_contacts touch cannot read the pair style's "
-                 "touch flags: {}", why_not);
-    if (!from_touch && comm->me == 0)
-      utils::logmesg(lmp, "fix rotation/retard: pair contacts from a sweep of the pair list ({})\n",
-                     why_not);
-  }
-  if (from_touch && comm->me == 0)
+  const std::string why_not = pair_contacts == PairContacts::SWEEP ? "asked for" : touch.attach(lmp);
+  from_touch = why_not.empty();
+  if (!from_touch && pair_contacts == PairContacts::TOUCH)
+    error->all(FLERR, "Fix rotation/retard: pair_contacts touch cannot read the pair style's "
+               "touch flags: {}", why_not);
+  if (comm->me == 0 && from_touch)
     utils::logmesg(lmp, "fix rotation/retard: pair contacts from pair style {}'s touch flags\n",
                    force->pair_style);
+  else if (comm->me == 0 && pair_contacts == PairContacts::AUTO)
+    utils::logmesg(lmp, "fix rotation/retard: pair contacts from a sweep of the pair list ({})\n",
+                   why_not);
   // the sweep: a half, size-aware list; identical to the granular pair's, so LAMMPS copies it
   if (!from_touch) neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_HISTORY);
   build_tables();

@@ -24,7 +24,6 @@ class PairTouchFlags {
   // Finds the touch flags of force->pair. Returns "" when they can be used,
   // else why not (in words for an error or log message).
   std::string attach(class LAMMPS *lmp);
-  bool attached() const { return history != nullptr; }
 
   // The flags of the pair style's neighbour list, indexed [i][jj] as the
   // list's firstneigh; false when the fix's record no longer matches the
