@@ -3,13 +3,16 @@
 For N in {2000, 8000, 32000} polydisperse particles (radii 0.4-0.6, area
 fraction about 0.3), all in one run:
 * direct, through LAMMPS (decks/validation/rp_pair.in, layer layout) on 1 and
-  2 MPI ranks, the fix's own evaluation time (its global vector [5]);
+  2 MPI ranks, the fix's own evaluation time (its global vector [5]), the
+  fastest of 10 steps;
 * direct, tree at several THETA and, above a no-slip wall, cutoff at several
   RC, through the same kernels on one core (lammps_plugins/build/librpykernel.so);
 * a numpy-vectorised direct peer, and pystokes when it is installed.
 Errors are the relative L2 error of v against direct (of the same geometry).
+Each product below N = 8000 is timed --repeats times and the fastest kept
+(the machines are shared).
 
-    python bench/bench_rotne_prager.py [--sizes 2000 8000 32000]
+    python bench/bench_rotne_prager.py [--sizes 2000 8000 32000] [--repeats 3]
 """
 
 from __future__ import annotations
@@ -86,50 +89,60 @@ def pystokes_product(x, a, f, mu=1.0):
     return v.reshape(3, n).T
 
 
-def lammps_eval_ms(n, nprocs, out):
+def lammps_eval_ms(n, nprocs, out, steps=10):
+    """The fastest of ``steps`` evaluations, from the fix's own timer (f_rp[5])."""
     cmd = lmp_command(ROOT / "decks/validation/rp_pair.in",
-                      {"layout": "layer", "n": n, "steps": 2, "preset": "tiny", "out": out}, nprocs)
+                      {"layout": "layer", "n": n, "steps": steps, "thermo_every": 1, "preset": "tiny",
+                       "out": out}, nprocs)
     proc = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=1800)
     if proc.returncode != 0:
         raise RuntimeError(proc.stdout[-2000:])
-    rows = re.findall(r"^\s+2\s+(\S+)\s+(\S+)\s+(\S+)\s+(\S+)\s+(\S+)\s*$", proc.stdout, re.M)
-    return float(rows[-1][4])
+    rows = re.findall(r"^\s+(\d+)\s+(\S+)\s+(\S+)\s+(\S+)\s+(\S+)\s+(\S+)\s*$", proc.stdout, re.M)
+    times = [float(r[5]) for r in rows if int(r[0]) > 0]
+    if len(times) != steps:
+        raise RuntimeError(f"expected {steps} thermo rows of rp_pair.in, found {len(times)}")
+    return min(times)
 
 
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--sizes", type=int, nargs="+", default=[2000, 8000, 32000])
+    parser.add_argument("--repeats", type=int, default=3,
+                        help="time each product this many times up to N = 8000 and keep the fastest")
     args = parser.parse_args(argv)
+    if args.repeats < 1:
+        parser.error("--repeats must be at least 1")
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         for n in args.sizes:
             x, a, f = monolayer(n)
+            reps = args.repeats if n <= 8000 else 1
             for nprocs in (1, 2):
                 rows.append((n, f"direct, LAMMPS, {nprocs} rank(s)", lammps_eval_ms(n, nprocs, Path(tmp) / f"{n}_{nprocs}") / 1000, None))
-            t_direct, v_direct = timed(lambda: rpy_lib.product(x, a, f))
+            t_direct, v_direct = timed(lambda: rpy_lib.product(x, a, f), reps)
             rows.append((n, "direct, kernel, 1 core", t_direct, 0.0))
-            t, v = timed(lambda: rpy_lib.product(x, a, f, method="rows"))
+            t, v = timed(lambda: rpy_lib.product(x, a, f, method="rows"), reps)
             rows.append((n, "direct by rows (no symmetry)", t, np.linalg.norm(v - v_direct) / np.linalg.norm(v_direct)))
             for theta in (0.3, 0.5, 0.7):
-                t, v = timed(lambda: rpy_lib.product(x, a, f, method="tree", parameter=theta))
+                t, v = timed(lambda: rpy_lib.product(x, a, f, method="tree", parameter=theta), reps)
                 rows.append((n, f"tree THETA {theta}", t, np.linalg.norm(v - v_direct) / np.linalg.norm(v_direct)))
             if n <= 8000:
                 xw = x.copy()
                 xw[:, 2] = 0.0
-                t_wall, v_wall = timed(lambda: rpy_lib.product(xw, a, f, wall_z=-1.0))
+                t_wall, v_wall = timed(lambda: rpy_lib.product(xw, a, f, wall_z=-1.0), reps)
                 rows.append((n, "wall direct, kernel", t_wall, 0.0))
                 for rc in (10.0, 20.0, 40.0):
-                    t, v = timed(lambda: rpy_lib.product(xw, a, f, wall_z=-1.0, method="cutoff", parameter=rc))
+                    t, v = timed(lambda: rpy_lib.product(xw, a, f, wall_z=-1.0, method="cutoff", parameter=rc), reps)
                     rows.append((n, f"wall cutoff RC {rc:g}", t, np.linalg.norm(v - v_wall) / np.linalg.norm(v_wall)))
             if n <= 8000:
-                t, _ = timed(lambda: numpy_direct(x, a, f))
+                t, _ = timed(lambda: numpy_direct(x, a, f), reps)
                 rows.append((n, "numpy direct peer", t, None))
             if pystokes_available and n <= 8000:
                 # pystokes covers equal radii in free space: compare on a = 0.5
                 equal = np.full(n, 0.5)
-                t_ours, v_ours = timed(lambda: rpy_lib.product(x, equal, f))
+                t_ours, v_ours = timed(lambda: rpy_lib.product(x, equal, f), reps)
                 rows.append((n, "direct, equal radii, kernel", t_ours, 0.0))
-                t, v = timed(lambda: pystokes_product(x, equal, f))
+                t, v = timed(lambda: pystokes_product(x, equal, f), reps)
                 rows.append((n, "pystokes (plain RP at overlaps)", t, np.linalg.norm(v - v_ours) / np.linalg.norm(v_ours)))
     if not pystokes_available:
         print("pystokes: not installed (pip install pystokes), not timed")
@@ -138,6 +151,13 @@ def main(argv=None) -> int:
     for n, name, t, err in rows:
         e = "" if err is None else f"{err:.2e}"
         print(f"{n:>6} {name:<30} {1000 * t:>15.2f} {ref[n] / t:>16.2f}x {e:>13}")
+    times = {(n, name): t for n, name, t, _ in rows}
+    for n in args.sizes:
+        if (n, "numpy direct peer") in times:
+            peer = times[n, "numpy direct peer"]
+            print(f"N = {n}: the numpy peer takes {peer / times[n, 'direct, kernel, 1 core']:.0f}x the direct "
+                  f"kernel (1 core) and {peer / times[n, 'direct, LAMMPS, 1 rank(s)']:.0f}x fix rotne/prager "
+                  f"on 1 rank")
     return 0
 
 

@@ -244,41 +244,51 @@ inline void product_list(const System &s, const int *rows, int count, double *v)
   delete grid;
 }
 
+// Squared distance with its rounding pinned by explicit fmas: the vectorised
+// far pass and the grid's near pass must take the same pairs as overlapping,
+// and the compiler is otherwise free to contract the two loops differently.
+inline double squared_distance(double dx, double dy, double dz)
+{
+  return std::fma(dz, dz, std::fma(dy, dy, dx * dx));
+}
+
 // Free-space product using M_ji = M_ij: rows i = rank, rank + nranks, ...
 // each visit the pairs j > i once and add to both v_i and v_j, so nranks
-// ranks share the n^2/2 pair evaluations; v (3n, zeroed by the caller) holds
-// this rank's part of every row, to be summed over ranks.
-// Planar: every particle at one height with no vertical force (the 2-D
-// monolayer of study 000's model I), so the z terms vanish; the sums are the
-// 3-D ones with dz = fz = 0, at less arithmetic per pair.
-template <bool Planar> void product_symmetric_pass(const System &s, const Columns &c, int rank, int nranks,
-                                                   double *v)
+// ranks share the n^2/2 pair evaluations; the result (3n) holds this rank's
+// part of every row, to be summed over ranks.
+//
+// Far pass: the separated pairs (r > a_i + a_j) by the Zuk et al. far-field
+// block, branch-free so that it vectorises, overlapping pairs weighted 0;
+// the common factor 1/(8 pi mu) is applied once afterwards. Planar: every
+// particle at one height with no vertical force (the 2-D monolayer of study
+// 000's model I), so the z terms vanish; the sums are the 3-D ones with
+// dz = fz = 0, at less arithmetic per pair. u* hold the sums of the far pass.
+template <bool Planar> void far_pass_symmetric(const Columns &c, int rank, int nranks, double *UX,
+                                               double *UY, double *UZ)
 {
-  const int n = s.n;
-  std::vector<double> ux(n, 0.0), uy(n, 0.0), uz(n, 0.0);
-  const double k = 1.0 / (8.0 * PI * s.mu);
-  const double *X = c.x.data(), *Y = c.y.data(), *Z = c.z.data(), *A = c.a.data();
+  const int n = static_cast<int>(c.x.size());
+  std::vector<double> a2(n);
+  for (int j = 0; j < n; j++) a2[j] = c.a[j] * c.a[j];
+  const double *X = c.x.data(), *Y = c.y.data(), *Z = c.z.data(), *A = c.a.data(), *A2 = a2.data();
   const double *FX = c.fx.data(), *FY = c.fy.data(), *FZ = c.fz.data();
-  double *UX = ux.data(), *UY = uy.data(), *UZ = uz.data();
   for (int i = rank; i < n; i += nranks) {
-    const double xi = X[i], yi = Y[i], zi = Z[i], ai = A[i], ai2 = ai * ai;
+    const double xi = X[i], yi = Y[i], zi = Z[i], ai = A[i], ai2 = A2[i];
     const double fxi = FX[i], fyi = FY[i], fzi = FZ[i];
-    // branch-free, so that it vectorises: the overlapping pairs get weight 0
-    // here and are counted, then added exactly below
-    double vx = 0.0, vy = 0.0, vz = 0.0, overlapping = 0.0;
-#pragma omp simd reduction(+ : vx, vy, vz, overlapping)
+    double vx = 0.0, vy = 0.0, vz = 0.0;
+#pragma omp simd reduction(+ : vx, vy, vz)
     for (int j = i + 1; j < n; j++) {
       const double dx = xi - X[j], dy = yi - Y[j], dz = Planar ? 0.0 : zi - Z[j];
-      const double r2 = Planar ? dx * dx + dy * dy : dx * dx + dy * dy + dz * dz;
+      const double r2 = Planar ? std::fma(dy, dy, dx * dx) : squared_distance(dx, dy, dz);
       const double sum = ai + A[j];
-      const double far = r2 <= sum * sum ? 0.0 : 1.0;
-      overlapping += 1.0 - far;
-      const double inv_r2 = 1.0 / (far > 0.0 ? r2 : 1.0);
-      const double inv_r = std::sqrt(inv_r2);
-      const double s2 = (ai2 + A[j] * A[j]) * inv_r2;
-      const double pre = far * k * inv_r;
-      const double c_id = pre * (1.0 + s2 * THIRD);
-      const double c_rr = pre * (1.0 - s2) * inv_r2;
+      const bool far = r2 > sum * sum;
+      // 1/r2 and 1/r (r2 := 1 where the pair is not far, then weight 0)
+      const double inv_r2 = 1.0 / (far ? r2 : 1.0);
+      const double inv_r = far ? std::sqrt(inv_r2) : 0.0;
+      // c_id = (1 + s2/3)/r and c_rr = (1 - s2)/r^3 with s2 = (a_i^2 + a_j^2)/r^2
+      const double s2 = (ai2 + A2[j]) * inv_r2;
+      const double c_id = inv_r * std::fma(s2, THIRD, 1.0);
+      const double inv_r3 = inv_r * inv_r2;
+      const double c_rr = inv_r3 - inv_r3 * s2;
       const double pj = c_rr * (Planar ? dx * FX[j] + dy * FY[j] : dx * FX[j] + dy * FY[j] + dz * FZ[j]);
       const double pi = c_rr * (Planar ? dx * fxi + dy * fyi : dx * fxi + dy * fyi + dz * fzi);
       vx += c_id * FX[j] + pj * dx;
@@ -290,42 +300,70 @@ template <bool Planar> void product_symmetric_pass(const System &s, const Column
         UZ[j] += c_id * fzi + pi * dz;
       }
     }
-    double vi[3] = {vx, vy, vz};
+    UX[i] += vx;
+    UY[i] += vy;
+    UZ[i] += vz;
+  }
+}
+
+// The pairs the far pass weighted 0 (r <= a_i + a_j, j > i) by their exact
+// blocks, and the self blocks, for this rank's rows. They are found on a cell
+// grid of side 2 max a rather than by a second sweep over every j > i, which
+// took a third of the product at N = 2000 (bench_rotne_prager): in a dense
+// layer nearly every particle has an overlapping neighbour.
+inline void add_near_and_self(const System &s, int rank, int nranks, double *UX, double *UY, double *UZ)
+{
+  double amax = 0.0;
+  for (int j = 0; j < s.n; j++) amax = std::max(amax, s.a[j]);
+  // the margin keeps every overlapping pair within adjacent cells despite
+  // the rounding of the cell index
+  const CellGrid grid(s, 2.0 * amax * (1.0 + 1e-9));
+  for (int i = rank; i < s.n; i += nranks) {
+    const double *xi = s.x + 3 * i;
+    double vi[3] = {0.0, 0.0, 0.0};
     self_block(s, i).apply_add(s.f + 3 * i, vi);
-    if (overlapping > 0.0) {
-      for (int j = i + 1; j < n; j++) {
-        const double dx = xi - X[j], dy = yi - Y[j], dz = zi - Z[j];
-        const double sum = ai + A[j];
-        if (dx * dx + dy * dy + dz * dz > sum * sum) continue;    // the same test as above
-        const Block b = pair_block(s, i, j);    // symmetric in free space
-        b.apply_add(s.f + 3 * j, vi);
-        double vj[3] = {0.0, 0.0, 0.0};
-        b.apply_transpose_add(s.f + 3 * i, vj);
-        UX[j] += vj[0];
-        UY[j] += vj[1];
-        UZ[j] += vj[2];
-      }
-    }
+    grid.for_neighbours(xi, [&](int j) {
+      if (j <= i) return;
+      const double *xj = s.x + 3 * j;
+      const double sum = s.a[i] + s.a[j];
+      if (squared_distance(xi[0] - xj[0], xi[1] - xj[1], xi[2] - xj[2]) > sum * sum) return;    // far: done
+      const Block b = pair_block(s, i, j);    // symmetric in free space
+      b.apply_add(s.f + 3 * j, vi);
+      double vj[3] = {0.0, 0.0, 0.0};
+      b.apply_transpose_add(s.f + 3 * i, vj);
+      UX[j] += vj[0];
+      UY[j] += vj[1];
+      UZ[j] += vj[2];
+    });
     UX[i] += vi[0];
     UY[i] += vi[1];
     UZ[i] += vi[2];
   }
-  for (int j = 0; j < n; j++) {
-    v[3 * j] = ux[j];
-    v[3 * j + 1] = uy[j];
-    v[3 * j + 2] = uz[j];
-  }
 }
 
+// v (3n): this rank's part of every row of M f (free space), to be summed over ranks.
 inline void product_symmetric(const System &s, int rank, int nranks, double *v)
 {
   const Columns c(s);
   bool planar = true;
   for (int j = 0; j < s.n && planar; j++) planar = c.z[j] == c.z[0] && c.fz[j] == 0.0;
+  std::vector<double> ux(s.n, 0.0), uy(s.n, 0.0), uz(s.n, 0.0);
   if (planar)
-    product_symmetric_pass<true>(s, c, rank, nranks, v);
+    far_pass_symmetric<true>(c, rank, nranks, ux.data(), uy.data(), uz.data());
   else
-    product_symmetric_pass<false>(s, c, rank, nranks, v);
+    far_pass_symmetric<false>(c, rank, nranks, ux.data(), uy.data(), uz.data());
+  const double k = 1.0 / (8.0 * PI * s.mu);
+  for (int j = 0; j < s.n; j++) {
+    ux[j] *= k;
+    uy[j] *= k;
+    uz[j] *= k;
+  }
+  add_near_and_self(s, rank, nranks, ux.data(), uy.data(), uz.data());
+  for (int j = 0; j < s.n; j++) {
+    v[3 * j] = ux[j];
+    v[3 * j + 1] = uy[j];
+    v[3 * j + 2] = uz[j];
+  }
 }
 
 // Largest diagonal entry of any self block: the stiffest mode of explicit Euler.

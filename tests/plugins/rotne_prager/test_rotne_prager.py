@@ -41,6 +41,36 @@ def test_kernel_matches_pygrpy_on_overlapping_polydisperse_sets():
     assert np.abs(v - ref).max() <= 1e-12 * np.abs(ref).max()
 
 
+def spread_set(rng, planar, n=400):
+    """Particles over many cells of the near-pair grid (side 2 max a), with
+    overlapping pairs across cell faces and one pair at exact contact
+    (r = a_i + a_j in binary: 0.75^2 + 1^2 = 1.25^2)."""
+    side = 24.0 if planar else 10.0
+    x = rng.uniform(0.0, side, size=(n, 3))
+    if planar:
+        x[:, 2] = 0.0
+    a = rng.uniform(0.3, 0.9, size=n)
+    x[0], a[0] = [30.0, 30.0, 0.0], 0.5
+    x[1], a[1] = [30.75, 31.0, 0.0], 0.75
+    return x, a
+
+
+@pytest.mark.parametrize("planar", [True, False], ids=["monolayer", "3-D"])
+def test_symmetric_product_finds_every_overlapping_pair_on_its_grid(planar):
+    rng = np.random.default_rng(5)
+    x, a = spread_set(rng, planar)
+    d = np.linalg.norm(x[:, None] - x[None], axis=-1)
+    touching = np.triu(d <= a[:, None] + a[None], 1)
+    assert touching.sum() > 40 and touching[0, 1]
+    f = rng.normal(size=x.shape)
+    if planar:
+        f[:, 2] = 0.0
+    v = rpy_lib.product(x, a, f)
+    ref = pygrpy_product(x, a, f)
+    assert np.abs(v - ref).max() <= 1e-12 * np.abs(ref).max()
+    np.testing.assert_allclose(v, rpy_lib.product(x, a, f, method="rows"), rtol=0, atol=1e-13 * np.abs(ref).max())
+
+
 def test_coincident_centres_give_the_larger_sphere_self_mobility_and_no_nan():
     x = np.array([[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]])
     a = np.array([1.0, 0.5, 1.0])
