@@ -43,6 +43,28 @@ def test_tiny_chute_with_dam_produces_forces_dump_and_snapshots(out, nprocs):
     assert run.record()["nprocs"] == nprocs
 
 
+def test_tiny_chute_in_a_fitted_box_keeps_the_reference_dam_force(out):
+    """-var box fit (the box shrink-wraps the balls): the same physics but for
+    round-off, so the reference seed's dam force within the seeds' scatter."""
+    ref = load("chute")
+    run_deck(CHUTE, out, {"dam": 1, "t_flow": 1.3, "seed": ref["seed"], "box": "fit"})
+    dam = Impact(normal=dam_normal(40.0)).run([read_force_file(out / "forces.txt")]).results
+    for name, value in (("impulse", dam["impulse_normal"]), ("time_of_peak", dam["time_of_peak"]),
+                        ("peak_dam_force", dam["peak_normal"])):
+        q = ref["quantities"][name]
+        assert abs(value - q["reference"]) <= q["tolerance"], name
+
+
+@pytest.mark.parametrize("box,message", [
+    ("fixed", "ERROR: Lost atoms: original 600 current"),
+    ("fit", "ERROR: Fix halt condition for fix-id ball_outside_nominal_box met on step"),
+])
+def test_balls_through_too_soft_a_bed_stop_the_run_in_either_box(refused, box, message):
+    # walls 2000 times softer than the balls: the fill sinks through the bed
+    code, output = refused(CHUTE, {"t_flow": 0.5, "wall_kn_factor": 0.0005, "box": box})
+    assert code != 0 and message in output
+
+
 def test_tiny_chute_without_dam_measures_the_end_wall(out):
     run_deck(CHUTE, out, {"t_flow": 0.3})
     forces = read_force_file(out / "forces.txt")
@@ -127,6 +149,9 @@ def test_tiny_psm_without_matrix_has_zero_row_forces(out):
     (CHUTE, {"damping_model": "tsuji"},
      "chute: -var damping_model must be coeff_restitution or mass_velocity, got tsuji"),
     (CHUTE, {"start_in": "/nonexistent/start.data"}, "chute: -var start_in /nonexistent/start.data: no such file"),
+    (CHUTE, {"box": "tight"}, "chute: -var box must be fixed or fit, got tight"),
+    (CHUTE, {"box": "fit", "lost": "warn"},
+     "chute: -var box fit checks for lost balls by stopping the run; it needs -var lost error, got warn"),
     (PSM, {"preset": "huge"}, "psm: -var preset must be tiny, small or paper, got huge"),
     (PSM, {"angle": -5}, "psm: -var angle must be between 0 and 90 degrees, got -5"),
     (PSM, {"cs": "cs0"}, "psm: no case-study set decks/include/rotation/cs0.in (use cs5..cs8)"),
@@ -134,6 +159,8 @@ def test_tiny_psm_without_matrix_has_zero_row_forces(out):
     (PSM, {"psm": 3}, "psm: -var psm must be 0 or 1, got 3"),
     (PSM, {"psm_s0": 1.2}, "psm: -var psm_s0 = 1.2 m puts the matrix off the incline"),
     (PSM, {"force_sum": "sum"}, "psm: -var force_sum must be plugin or reduce, got sum"),
+    (PSM, {"box": "fit", "lost": "ignore"},
+     "psm: -var box fit checks for lost balls by stopping the run; it needs -var lost error, got ignore"),
 ])
 def test_bad_input_stops_before_any_run(refused, deck, variables, message):
     code, output = refused(deck, variables)
