@@ -47,7 +47,7 @@ static StoreLayout retard_layout()
 FixRotationRetard::FixRotationRetard(LAMMPS *lmp, int narg, char **arg) :
     FixPerAtomStore(lmp, narg, arg, retard_layout()), bb_reads_speeds(true), bw_reads_speeds(true),
     speeds_used(true), list(nullptr), pair_contacts(PairContacts::AUTO), from_touch(false),
-    nmax_sums(0), sums(nullptr), speed_flag(nullptr), local_rolling(0.0), local_contacts(0.0),
+    nmax_sums(0), contact_count(nullptr), speed_sums(nullptr), reads_speeds(nullptr), local_rolling(0.0), local_contacts(0.0),
     local_group(0.0), local_removed(0.0), vector_reduced(false), global_vector{0.0, 0.0, 0.0}
 {
   if (!atom->radius_flag || !atom->omega_flag || !atom->rmass_flag)
@@ -105,8 +105,9 @@ FixRotationRetard::FixRotationRetard(LAMMPS *lmp, int narg, char **arg) :
 
 FixRotationRetard::~FixRotationRetard()
 {
-  memory->destroy(sums);
-  memory->destroy(speed_flag);
+  memory->destroy(contact_count);
+  memory->destroy(speed_sums);
+  memory->destroy(reads_speeds);
 }
 
 // One set: "bb|bw zeta Z kv KV lambda LC vstart VSR vstop VRS", keys in any order.
@@ -226,10 +227,12 @@ void FixRotationRetard::evaluate(bool apply)
   const int nall = nlocal + atom->nghost;
   if (nall > nmax_sums) {
     nmax_sums = atom->nmax > nall ? atom->nmax : nall;
-    memory->destroy(sums);
-    memory->destroy(speed_flag);
-    memory->create(sums, nmax_sums, NSUMS, "rotation/retard:sums");
-    memory->create(speed_flag, nmax_sums, "rotation/retard:speed_flag");
+    memory->destroy(contact_count);
+    memory->destroy(speed_sums);
+    memory->destroy(reads_speeds);
+    memory->create(contact_count, nmax_sums, "rotation/retard:contact_count");
+    memory->create(speed_sums, nmax_sums, NSPEEDS, "rotation/retard:speed_sums");
+    memory->create(reads_speeds, nmax_sums, "rotation/retard:reads_speeds");
   }
   start_sums_with_walls();
   // ghosts carry start-of-step velocities and no speed flags; refresh them so
@@ -247,7 +250,7 @@ void FixRotationRetard::evaluate(bool apply)
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     local_group += 1.0;
-    const int c = static_cast<int>(sums[i][COUNT]);
+    const int c = contact_count[i];
     store[i][CONTACTS] = c;
     local_contacts += c;
     if (c == 0) {    // free flight: spin and state are left alone
@@ -258,7 +261,7 @@ void FixRotationRetard::evaluate(bool apply)
     }
     const RetardLaw::StepTable &set = store[i][WALL_CONTACTS] > 0.0 ? table_bw : table_bb;
     const double k = set.k(c);
-    const double lambda = set.lambda(sums[i][VSHEAR] / c);
+    const double lambda = set.lambda(speed_sums[i][VSHEAR] / c);
     store[i][COEFF_K] = k;
     store[i][LAMBDA] = lambda;
     if (!apply) {
@@ -266,7 +269,7 @@ void FixRotationRetard::evaluate(bool apply)
       continue;
     }
 
-    const bool rolling = RetardLaw::next_rolling_state(store[i][STATE] > 0.5, sums[i][VREL] / c,
+    const bool rolling = RetardLaw::next_rolling_state(store[i][STATE] > 0.5, speed_sums[i][VREL] / c,
                                                        set.parameters());
     store[i][STATE] = rolling ? 1.0 : 0.0;
     const double factor = rolling ? set.factor(c, lambda) : 0.0;
@@ -301,5 +304,6 @@ double FixRotationRetard::compute_vector(int n)
 
 double FixRotationRetard::memory_usage()
 {
-  return FixPerAtomStore::memory_usage() + static_cast<double>(NSUMS + 1) * nmax_sums * sizeof(double);
+  return FixPerAtomStore::memory_usage() +
+      static_cast<double>(nmax_sums) * (NSPEEDS * sizeof(double) + 2 * sizeof(int));
 }

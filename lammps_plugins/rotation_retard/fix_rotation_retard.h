@@ -58,11 +58,16 @@ class FixRotationRetard : public FixPerAtomStore {
   PairTouchFlags touch;
   bool from_touch;    // this run reads the touch flags
 
-  // per-atom sums over contacts [COUNT, VREL, VSHEAR], owned + ghost (reverse comm)
-  enum { COUNT, VREL, VSHEAR, NSUMS };
+  // Per-atom sums over contacts, owned + ghost (reverse comm): the contact
+  // count, and the sums of the speeds [VREL, VSHEAR] where a set reads them.
+  // The count and the reader flag are compact int arrays of their own: the
+  // pair pass updates a count per contact and reads a flag per neighbour, so
+  // they stay in cache where rows of three doubles did not (bench_rotation_retard).
+  enum { VREL, VSHEAR, NSPEEDS };
   int nmax_sums;
-  double **sums;
-  double *speed_flag;    // 1 where the atom's set reads speeds; forward-communicated
+  int *contact_count;
+  double **speed_sums;
+  int *reads_speeds;    // 1 where the atom's set reads speeds; forward-communicated
 
   // local parts of the global vector, reduced on demand
   double local_rolling, local_contacts, local_group, local_removed;

@@ -50,17 +50,23 @@ void FixRotationRetard::accumulate_pairs(NeighList *pairs, int **touch_flags)
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
   const bool any_speeds = speeds_used;
-  double *flat = nmax_sums ? &sums[0][0] : nullptr;    // contiguous rows: no pointer chase per j
+  int *count = contact_count;
+  const int *reads = reads_speeds;
+  double *speeds = nmax_sums ? &speed_sums[0][0] : nullptr;    // contiguous rows: no pointer chase per j
 
   for (int ii = 0; ii < pairs->inum; ii++) {
     const int i = pairs->ilist[ii];
     const int *jlist = pairs->firstneigh[i];
     const int *touching = FROM_TOUCH ? touch_flags[i] : nullptr;
     const int jnum = pairs->numneigh[i];
-    const double xi = x[i][0], yi = x[i][1], zi = x[i][2], ri = radius[i];
-    const bool i_reads = any_speeds && speed_flag[i] != 0.0;
+    // i's position and radius are read where a pair needs them: with the
+    // touch flags, only the pairs whose speeds are read (the loads of every
+    // i were a third of this pass in bench_rotation_retard's CS5 rows)
+    const double *xi = x[i];
+    const int i_reads = any_speeds ? reads[i] : 0;
     int count_i = 0;    // an integer: no floating-point add chain through the loop
     double vrel_i = 0.0, vshear_i = 0.0;
+    bool i_has_speeds = false;    // i's row of speed_sums is touched only then
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       const bool to_j = newton_pair || j < nlocal;
@@ -72,25 +78,26 @@ void FixRotationRetard::accumulate_pairs(NeighList *pairs, int **touch_flags)
         // flags only when a set reads speeds.)
         const int t = touching[jj];
         count_i += t;
-        if (to_j) flat[NSUMS * j + COUNT] += t;
+        if (to_j) count[j] += t;
         if (!any_speeds) continue;
-        if (!(t & (i_reads | (speed_flag[j] > 0.0)))) continue;
-        dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2];
+        if (!(t & (i_reads | reads[j]))) continue;
+        dx = xi[0] - x[j][0], dy = xi[1] - x[j][1], dz = xi[2] - x[j][2];
         rsq = dx * dx + dy * dy + dz * dz;
       } else {
-        dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2];
+        dx = xi[0] - x[j][0], dy = xi[1] - x[j][1], dz = xi[2] - x[j][2];
         rsq = dx * dx + dy * dy + dz * dz;
-        const double radsum = ri + radius[j];
+        const double radsum = radius[i] + radius[j];
         if (rsq >= radsum * radsum) continue;
         count_i++;
-        if (to_j) flat[NSUMS * j + COUNT] += 1.0;
-        if (!i_reads && !(any_speeds && speed_flag[j] != 0.0)) continue;
+        if (to_j) count[j]++;
+        if (!i_reads && !(any_speeds && reads[j])) continue;
       }
 
       const double v_rel[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
       const double r = sqrt(rsq);
       const double rinv = r > 0.0 ? 1.0 / r : 0.0;
       const double n[3] = {dx * rinv, dy * rinv, dz * rinv};    // from j to i
+      const double ri = radius[i];
       const double w_sum[3] = {ri * omega[i][0] + radius[j] * omega[j][0],
                                ri * omega[i][1] + radius[j] * omega[j][1],
                                ri * omega[i][2] + radius[j] * omega[j][2]};
@@ -100,14 +107,17 @@ void FixRotationRetard::accumulate_pairs(NeighList *pairs, int **touch_flags)
       const double vshear = sqrt(Contact::dot(s, s));
       vrel_i += vrel;
       vshear_i += vshear;
+      i_has_speeds = true;
       if (to_j) {
-        flat[NSUMS * j + VREL] += vrel;
-        flat[NSUMS * j + VSHEAR] += vshear;
+        speeds[NSPEEDS * j + VREL] += vrel;
+        speeds[NSPEEDS * j + VSHEAR] += vshear;
       }
     }
-    sums[i][COUNT] += count_i;
-    sums[i][VREL] += vrel_i;
-    sums[i][VSHEAR] += vshear_i;
+    count[i] += count_i;
+    if (i_has_speeds) {
+      speed_sums[i][VREL] += vrel_i;
+      speed_sums[i][VSHEAR] += vshear_i;
+    }
   }
 }
 
@@ -124,19 +134,21 @@ void FixRotationRetard::start_sums_with_walls()
   double *radius = atom->radius;
   const int nlocal = atom->nlocal;
 
-  for (int i = 0; i < nlocal; i++) sums[i][COUNT] = sums[i][VREL] = sums[i][VSHEAR] = 0.0;
+  for (int i = 0; i < nlocal; i++) {
+    contact_count[i] = 0;
+    speed_sums[i][VREL] = speed_sums[i][VSHEAR] = 0.0;
+  }
   for (Fix *wall : walls) {
     double **contact = wall->array_atom;
     if (!contact) continue;
     if (!bw_reads_speeds) {
-      for (int i = 0; i < nlocal; i++)
-        if (contact[i][0] > 0.0) sums[i][COUNT] += 1.0;
+      for (int i = 0; i < nlocal; i++) contact_count[i] += contact[i][0] > 0.0;
       continue;
     }
     for (int i = 0; i < nlocal; i++) {
       if (contact[i][0] <= 0.0) continue;
-      double *s = sums[i];
-      s[COUNT] += 1.0;
+      double *s = speed_sums[i];
+      contact_count[i]++;
       double n[3] = {x[i][0] - contact[i][4], x[i][1] - contact[i][5], x[i][2] - contact[i][6]};
       const double d = sqrt(Contact::dot(n, n));
       const double dinv = d > 0.0 ? 1.0 / d : 0.0;
@@ -149,14 +161,16 @@ void FixRotationRetard::start_sums_with_walls()
     }
   }
   for (int i = 0; i < nlocal; i++) {
-    const double nwall = sums[i][COUNT];
+    const int nwall = contact_count[i];
     store[i][WALL_CONTACTS] = nwall;
-    speed_flag[i] = (nwall > 0.0 ? bw_reads_speeds : bb_reads_speeds) ? 1.0 : 0.0;
+    reads_speeds[i] = nwall > 0 ? bw_reads_speeds : bb_reads_speeds;
   }
   // ghosts collect pair terms for their owners (reverse comm, newton on)
   const int nall = nlocal + atom->nghost;
-  if (force->newton_pair && nall > nlocal)
-    memset(&sums[nlocal][0], 0, sizeof(double) * NSUMS * (nall - nlocal));
+  if (force->newton_pair && nall > nlocal) {
+    memset(contact_count + nlocal, 0, sizeof(int) * (nall - nlocal));
+    memset(&speed_sums[nlocal][0], 0, sizeof(double) * NSPEEDS * (nall - nlocal));
+  }
 }
 
 int FixRotationRetard::pack_forward_comm(int n, int *list_, double *buf, int, int *)
@@ -171,7 +185,7 @@ int FixRotationRetard::pack_forward_comm(int n, int *list_, double *buf, int, in
     buf[m++] = omega[j][0];
     buf[m++] = omega[j][1];
     buf[m++] = omega[j][2];
-    buf[m++] = speed_flag[j];
+    buf[m++] = reads_speeds[j];
   }
   return m;
 }
@@ -187,7 +201,7 @@ void FixRotationRetard::unpack_forward_comm(int n, int first, double *buf)
     omega[i][0] = buf[m++];
     omega[i][1] = buf[m++];
     omega[i][2] = buf[m++];
-    speed_flag[i] = buf[m++];
+    reads_speeds[i] = static_cast<int>(buf[m++]);
   }
 }
 
@@ -195,9 +209,9 @@ int FixRotationRetard::pack_reverse_comm(int n, int first, double *buf)
 {
   int m = 0;
   for (int i = first; i < first + n; i++) {
-    buf[m++] = sums[i][COUNT];
-    buf[m++] = sums[i][VREL];
-    buf[m++] = sums[i][VSHEAR];
+    buf[m++] = contact_count[i];
+    buf[m++] = speed_sums[i][VREL];
+    buf[m++] = speed_sums[i][VSHEAR];
   }
   return m;
 }
@@ -207,9 +221,9 @@ void FixRotationRetard::unpack_reverse_comm(int n, int *list_, double *buf)
   int m = 0;
   for (int k = 0; k < n; k++) {
     const int j = list_[k];
-    sums[j][COUNT] += buf[m++];
-    sums[j][VREL] += buf[m++];
-    sums[j][VSHEAR] += buf[m++];
+    contact_count[j] += static_cast<int>(buf[m++]);
+    speed_sums[j][VREL] += buf[m++];
+    speed_sums[j][VSHEAR] += buf[m++];
   }
 }
 
