@@ -32,6 +32,7 @@ def test_tiny_channel_produces_forces_and_dump(out, nprocs):
     ({"preset": "huge"}, "channel: -var preset must be tiny, small or paper, got huge"),
     ({"angle": -10}, "channel: -var angle must be between 0 and 90 degrees, got -10"),
     ({"cs": "cs9"}, "channel: no case-study set decks/include/rotation/cs9.in (use cs1..cs8)"),
+    ({"balance_every": -1}, "channel: -var balance_every must be >= 0, got -1"),
 ])
 def test_bad_input_stops_before_any_run(refused, variables, message):
     code, output = refused(DECK, variables)
