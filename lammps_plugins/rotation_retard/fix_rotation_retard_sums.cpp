@@ -60,8 +60,9 @@ void FixRotationRetard::accumulate_pairs(NeighList *pairs, int **touch_flags)
     const int *touching = FROM_TOUCH ? touch_flags[i] : nullptr;
     const int jnum = pairs->numneigh[i];
     // i's position and radius are read where a pair needs them: with the
-    // touch flags, only the pairs whose speeds are read (the loads of every
-    // i were a third of this pass in bench_rotation_retard's CS5 rows)
+    // touch flags, only the pairs whose speeds are read (loaded for every i,
+    // they were among the pass's costliest instructions in perf of
+    // bench_rotation_retard's CS5 rows)
     const double *xi = x[i];
     const int i_reads = any_speeds ? reads[i] : 0;
     int count_i = 0;    // an integer: no floating-point add chain through the loop
