@@ -47,8 +47,9 @@ static StoreLayout retard_layout()
 FixRotationRetard::FixRotationRetard(LAMMPS *lmp, int narg, char **arg) :
     FixPerAtomStore(lmp, narg, arg, retard_layout()), bb_reads_speeds(true), bw_reads_speeds(true),
     speeds_used(true), list(nullptr), pair_contacts(PairContacts::AUTO), from_touch(false),
-    nmax_sums(0), contact_count(nullptr), speed_sums(nullptr), reads_speeds(nullptr), local_rolling(0.0), local_contacts(0.0),
-    local_group(0.0), local_removed(0.0), vector_reduced(false), global_vector{0.0, 0.0, 0.0}
+    nmax_sums(0), contact_count(nullptr), speed_sums(nullptr), reads_speeds(nullptr),
+    local_rolling(0.0), local_contacts(0.0), local_group(0.0), local_removed(0.0),
+    vector_reduced(false), global_vector{0.0, 0.0, 0.0}
 {
   if (!atom->radius_flag || !atom->omega_flag || !atom->rmass_flag)
     error->all(FLERR,
