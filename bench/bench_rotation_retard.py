@@ -6,7 +6,10 @@ the least disturbed measurement on a shared machine). Two argument sets are
 timed: CS5's rows (only the ball-wall set reads speeds) and a worst case in
 which both sets read the relative and shear speeds, each with the pair
 contacts read from the pair style's touch flags (pair_contacts touch, the
-default) and swept by the fix itself (pair_contacts sweep).
+default) and swept by the fix itself (pair_contacts sweep); then both sets on
+the plugin pair granular/hooke, the decks' pair style, with the contacts
+from its list of the pairs in contact (pair_contacts list), against a
+baseline of that pair style without the fix.
 
     python bench/bench_rotation_retard.py [--steps N] [--repeats R] [--np P]
 """
@@ -33,9 +36,15 @@ SETS = {
                   "bw zeta 0 kv 0.005 lambda 0 vstart 3.0 vstop 0.1",
 }
 # each set with the pair contacts from the pair style's touch flags (the
-# default) and from the fix's own sweep of the pair list (the same contacts)
-CASES = {f"{name}{label}": f"{rows} pair_contacts {how}" for name, rows in SETS.items()
-         for label, how in (("", "touch"), (", sweep", "sweep"))}
+# default) and from the fix's own sweep of the pair list (the same contacts),
+# on stock gran/hooke/history; and on the plugin pair granular/hooke (the
+# decks' pair style), whose list of the pairs in contact the fix reads
+# (pair_contacts list), against its own baseline without the fix
+BASELINES = {"hooke_history": "without fix", "granular_hooke": "without fix, granular/hooke"}
+CASES = {f"{name}{label}": ("hooke_history", f"{rows} pair_contacts {how}")
+         for name, rows in SETS.items() for label, how in (("", "touch"), (", sweep", "sweep"))}
+CASES |= {f"{name}, granular/hooke list": ("granular_hooke", f"{rows} pair_contacts list")
+          for name, rows in SETS.items()}
 
 
 def loop_time(variables: dict, nprocs: int) -> float:
@@ -58,21 +67,25 @@ def main(argv=None) -> int:
         print(f"preparing the 32,000-atom chute state in {out} ...", flush=True)
         loop_time({"phase": "prepare", "out": out}, args.np)
         base = {"phase": "time", "out": out, "steps": args.steps}
-        times = {"without": []} | {name: [] for name in CASES}
+        times = {pair: [] for pair in BASELINES} | {name: [] for name in CASES}
         for _ in range(args.repeats):
-            times["without"].append(loop_time({**base, "retard": 0}, args.np))
-            for name, retard_args in CASES.items():
-                times[name].append(loop_time({**base, "retard": 1, "retard_args": retard_args},
-                                             args.np))
-    ref = min(times["without"])
-    atom_steps = 32000 * args.steps / ref / 1e6
+            for pair in BASELINES:
+                times[pair].append(loop_time({**base, "pair": pair, "retard": 0}, args.np))
+            for name, (pair, retard_args) in CASES.items():
+                times[name].append(loop_time({**base, "pair": pair, "retard": 1,
+                                              "retard_args": retard_args}, args.np))
+    ref = {pair: min(times[pair]) for pair in BASELINES}
+    atom_steps = 32000 * args.steps / ref["hooke_history"] / 1e6
     print(f"\n{args.steps} steps, {args.np} rank(s), min of {args.repeats} runs; "
-          f"baseline {ref:.3f} s ({atom_steps:.1f} M atom-steps/s)")
-    print(f"{'case':<19} {'loop time [s]':>14} {'ratio':>7} {'added':>7}")
-    print(f"{'without fix':<19} {ref:>14.3f} {1.0:>7.3f} {'':>7}")
-    for name in CASES:
+          f"baseline {ref['hooke_history']:.3f} s ({atom_steps:.1f} M atom-steps/s)")
+    width = max(len(label) for label in [*BASELINES.values(), *CASES])
+    print(f"{'case':<{width}} {'loop time [s]':>14} {'ratio':>7} {'added':>7}")
+    for pair, label in BASELINES.items():
+        print(f"{label:<{width}} {ref[pair]:>14.3f} {1.0:>7.3f} {'':>7}")
+    for name, (pair, _) in CASES.items():
         t = min(times[name])
-        print(f"{name:<19} {t:>14.3f} {t / ref:>7.3f} {100 * (t / ref - 1):>6.1f}%")
+        ratio = t / ref[pair]
+        print(f"{name:<{width}} {t:>14.3f} {ratio:>7.3f} {100 * (ratio - 1):>6.1f}%")
     return 0
 
 

@@ -54,6 +54,7 @@ PairGranularHooke::~PairGranularHooke()
     memory->destroy(coeffs);
     memory->destroy(given);
   }
+  memory->destroy(contacts.pairs);
 }
 
 void PairGranularHooke::allocate()
@@ -184,6 +185,9 @@ void PairGranularHooke::init_style()
   freeze_group_bit = freezes.empty() ? 0 : freezes[0]->groupbit;
 
   neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_HISTORY);
+  // readers of the contact list ask again in their own init, which follows this one
+  contacts.wanted = false;
+  contacts.step = -1;
 
   if (!history) {
     Fix *fix = modify->replace_fix(PLACEHOLDER_ID,
@@ -208,12 +212,32 @@ double PairGranularHooke::init_one(int i, int j)
 void PairGranularHooke::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
-  // special-bond factors exist only in molecular systems; elsewhere every factor is 1
-  if (atom->molecular != Atom::ATOMIC) compute_pairs<true>();
-  else compute_pairs<false>();
+  // special-bond factors exist only in molecular systems; elsewhere every
+  // factor is 1. The contact list is offered in atomic systems only (an
+  // excluded special pair is skipped without a touch test).
+  if (atom->molecular != Atom::ATOMIC) {
+    compute_pairs<true, false>();
+  } else if (contacts.wanted) {
+    contacts.npairs = 0;
+    compute_pairs<false, true>();
+    contacts.step = update->ntimestep;
+    contacts.nlocal = atom->nlocal;
+    contacts.nghost = atom->nghost;
+  } else {
+    compute_pairs<false, false>();
+  }
 }
 
-template <bool SPECIAL>
+// Room for `need` more ints in the contact list (2 per pair).
+void PairGranularHooke::grow_contacts(int need)
+{
+  const int used = 2 * contacts.npairs;
+  if (used + need <= contacts.capacity) return;
+  contacts.capacity = used + need + (used + need) / 2 + 1024;
+  memory->grow(contacts.pairs, contacts.capacity, "pair:contact_pairs");
+}
+
+template <bool SPECIAL, bool RECORD>
 void PairGranularHooke::compute_pairs()
 {
   double **x = atom->x, **v = atom->v, **f = atom->f, **omega = atom->omega,
@@ -247,6 +271,8 @@ void PairGranularHooke::compute_pairs()
     int *touch = firsttouch[i];
     double *allhistory = firsthistory[i];
     const int jnum = numneigh[i];
+    if (RECORD) grow_contacts(2 * jnum);    // at most every neighbour touches
+    int *record = RECORD ? contacts.pairs + 2 * contacts.npairs : nullptr;
     for (int jj = 0; jj < jnum; jj++) {
       int j = jlist[jj];
       const double factor = SPECIAL ? special_lj[sbmask(j)] : 1.0;
@@ -266,6 +292,10 @@ void PairGranularHooke::compute_pairs()
         continue;
       }
       touch[jj] = 1;
+      if (RECORD) {
+        *record++ = i;
+        *record++ = j;
+      }
 
       double meff = rmass[i] * rmass[j] / (rmass[i] + rmass[j]);
       if (mask[i] & freeze_group_bit) meff = rmass[j];
@@ -285,7 +315,17 @@ void PairGranularHooke::compute_pairs()
         ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, factor * out.force[0],
                      factor * out.force[1], factor * out.force[2], dx[0], dx[1], dx[2]);
     }
+    if (RECORD) contacts.npairs = static_cast<int>(record - contacts.pairs) / 2;
   }
+}
+
+// "contact_pairs": the list of the pairs in contact (common/pair_contact_list.h),
+// for fix rotation/retard; null in molecular systems, where it is not kept.
+void *PairGranularHooke::extract(const char *name, int &dim)
+{
+  dim = 0;
+  if (strcmp(name, "contact_pairs") == 0 && atom->molecular == Atom::ATOMIC) return &contacts;
+  return nullptr;
 }
 
 void PairGranularHooke::write_restart(FILE *fp)
@@ -318,5 +358,6 @@ void PairGranularHooke::read_restart(FILE *fp)
 double PairGranularHooke::memory_usage()
 {
   const double n = atom->ntypes + 1;
-  return Pair::memory_usage() + n * n * (sizeof(HookeContact::Coeffs) + (NGIVEN + 1) * sizeof(double));
+  return Pair::memory_usage() + n * n * (sizeof(HookeContact::Coeffs) + (NGIVEN + 1) * sizeof(double)) +
+      static_cast<double>(contacts.capacity) * sizeof(int);
 }

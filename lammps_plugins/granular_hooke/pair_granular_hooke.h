@@ -5,7 +5,8 @@
  * the sub-model objects of pair granular. Same pair_coeff syntax for that
  * subset, same contact history (LAMMPS's own FixNeighHistory, which carries
  * it through exchanges, ranks and restarts), same touch flags (read by fix
- * rotation/retard). See doc/pair_granular_hooke.rst. */
+ * rotation/retard), and on request the list of the pairs in contact
+ * (common/pair_contact_list.h). See doc/pair_granular_hooke.rst. */
 
 #ifndef GRANULAR_AVALANCHES_PAIR_GRANULAR_HOOKE_H
 #define GRANULAR_AVALANCHES_PAIR_GRANULAR_HOOKE_H
@@ -13,6 +14,7 @@
 #include "pair.h"
 
 #include "hooke_contact.h"
+#include "pair_contact_list.h"
 
 namespace LAMMPS_NS {
 
@@ -28,6 +30,7 @@ class PairGranularHooke : public Pair {
   void write_restart(FILE *) override;
   void read_restart(FILE *) override;
   double memory_usage() override;
+  void *extract(const char *, int &) override;
 
  private:
   HookeContact::Coeffs **coeffs;    // per type pair
@@ -35,9 +38,11 @@ class PairGranularHooke : public Pair {
                      // as written, then the damping model; what restart files keep
   class Fix *history;               // FixNeighHistory, 3 values per contact
   int freeze_group_bit;
+  PairContactList contacts;    // filled on each force call once a reader wants it
   void allocate();
   void set_coeffs(int i, int j, const double *numbers, int damping);
-  template <bool SPECIAL> void compute_pairs();
+  void grow_contacts(int need);
+  template <bool SPECIAL, bool RECORD> void compute_pairs();
 };
 
 }    // namespace LAMMPS_NS

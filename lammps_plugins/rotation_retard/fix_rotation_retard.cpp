@@ -15,6 +15,8 @@
 #include "update.h"
 #include "utils.h"
 
+#include "pair.h"
+#include "pair_contact_list.h"
 #include "plugin_args.h"
 
 #include <cmath>
@@ -47,7 +49,9 @@ static StoreLayout retard_layout()
 FixRotationRetard::FixRotationRetard(LAMMPS *lmp, int narg, char **arg) :
     FixPerAtomStore(lmp, narg, arg, retard_layout()), bb_reads_speeds(true), bw_reads_speeds(true),
     speeds_used(true), list(nullptr), pair_contacts(PairContacts::AUTO), from_touch(false),
+    contact_list(nullptr),
     nmax_sums(0), contact_count(nullptr), speed_sums(nullptr), reads_speeds(nullptr),
+    wall_count(nullptr),
     local_rolling(0.0), local_contacts(0.0), local_group(0.0), local_removed(0.0),
     vector_reduced(false), global_vector{0.0, 0.0, 0.0}
 {
@@ -78,14 +82,16 @@ FixRotationRetard::FixRotationRetard(LAMMPS *lmp, int narg, char **arg) :
       iarg += 2 + static_cast<int>(n);
     } else if (strcmp(arg[iarg], "pair_contacts") == 0) {
       if (iarg + 1 >= narg)
-        error->all(FLERR, "Fix rotation/retard: keyword 'pair_contacts' needs auto, touch or sweep");
+        error->all(FLERR, "Fix rotation/retard: keyword 'pair_contacts' needs auto, list, touch or "
+                   "sweep");
       const char *how = arg[iarg + 1];
       if (strcmp(how, "auto") == 0) pair_contacts = PairContacts::AUTO;
+      else if (strcmp(how, "list") == 0) pair_contacts = PairContacts::LIST;
       else if (strcmp(how, "touch") == 0) pair_contacts = PairContacts::TOUCH;
       else if (strcmp(how, "sweep") == 0) pair_contacts = PairContacts::SWEEP;
       else
-        error->all(FLERR, "Fix rotation/retard: pair_contacts must be auto, touch or sweep, got '{}'",
-                   how);
+        error->all(FLERR, "Fix rotation/retard: pair_contacts must be auto, list, touch or sweep, "
+                   "got '{}'", how);
       iarg += 2;
     } else {
       error->all(FLERR, "Fix rotation/retard: unknown keyword '{}' (expected bb, bw, walls or "
@@ -109,6 +115,7 @@ FixRotationRetard::~FixRotationRetard()
   memory->destroy(contact_count);
   memory->destroy(speed_sums);
   memory->destroy(reads_speeds);
+  memory->destroy(wall_count);
 }
 
 // One set: "bb|bw zeta Z kv KV lambda LC vstart VSR vstop VRS", keys in any order.
@@ -173,19 +180,47 @@ void FixRotationRetard::init()
                  "the 'contacts' keyword to it", wid);
     walls.push_back(wall);
   }
-  const std::string why_not = pair_contacts == PairContacts::SWEEP ? "asked for" : touch.attach(lmp);
+  // the pair style's contact list first (auto or list), then its touch flags.
+  // (The pair style's init, which comes before this one, forgets who wanted
+  // the list: a fix that is gone, or a pair style deleted since, leaves no
+  // request or pointer behind.)
+  contact_list = nullptr;
+  std::string why_no_list = "asked for";
+  if (pair_contacts == PairContacts::AUTO || pair_contacts == PairContacts::LIST) {
+    int dim = 0;
+    auto *offered = static_cast<PairContactList *>(force->pair->extract("contact_pairs", dim));
+    if (!offered)
+      why_no_list = fmt::format("pair style {} keeps no contact list (granular/hooke does, in "
+                                "atomic systems)", force->pair_style);
+    else if (offered->layout != PairContactList::LAYOUT)
+      why_no_list = fmt::format("pair style {}'s contact list has layout {}, this fix reads {}",
+                                force->pair_style, offered->layout, PairContactList::LAYOUT);
+    else
+      contact_list = offered;
+  }
+  if (!contact_list && pair_contacts == PairContacts::LIST)
+    error->all(FLERR, "Fix rotation/retard: pair_contacts list cannot read the pair style's "
+               "contact list: {}", why_no_list);
+  if (contact_list) contact_list->wanted = true;
+  const std::string why_not = (contact_list || pair_contacts == PairContacts::SWEEP ||
+                               pair_contacts == PairContacts::LIST)
+      ? "asked for" : touch.attach(lmp);
   from_touch = why_not.empty();
   if (!from_touch && pair_contacts == PairContacts::TOUCH)
     error->all(FLERR, "Fix rotation/retard: pair_contacts touch cannot read the pair style's "
                "touch flags: {}", why_not);
-  if (comm->me == 0 && from_touch)
+  if (comm->me == 0 && contact_list)
+    utils::logmesg(lmp, "fix rotation/retard: pair contacts from pair style {}'s contact list\n",
+                   force->pair_style);
+  else if (comm->me == 0 && from_touch)
     utils::logmesg(lmp, "fix rotation/retard: pair contacts from pair style {}'s touch flags\n",
                    force->pair_style);
   else if (comm->me == 0 && pair_contacts == PairContacts::AUTO)
     utils::logmesg(lmp, "fix rotation/retard: pair contacts from a sweep of the pair list ({})\n",
                    why_not);
   // the sweep: a half, size-aware list; identical to the granular pair's, so LAMMPS copies it
-  if (!from_touch) neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_HISTORY);
+  if (!contact_list && !from_touch)
+    neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_HISTORY);
   build_tables();
 }
 
@@ -231,7 +266,9 @@ void FixRotationRetard::evaluate(bool apply)
     memory->destroy(contact_count);
     memory->destroy(speed_sums);
     memory->destroy(reads_speeds);
+    memory->destroy(wall_count);
     memory->create(contact_count, nmax_sums, "rotation/retard:contact_count");
+    memory->create(wall_count, nmax_sums, "rotation/retard:wall_count");
     memory->create(speed_sums, nmax_sums, NSPEEDS, "rotation/retard:speed_sums");
     memory->create(reads_speeds, nmax_sums, "rotation/retard:reads_speeds");
   }
@@ -249,6 +286,8 @@ void FixRotationRetard::evaluate(bool apply)
   if (apply) local_removed = 0.0;
 
   for (int i = 0; i < nlocal; i++) {
+    const int c_wall = wall_count[i];
+    store[i][WALL_CONTACTS] = c_wall;    // for every owned atom, in the group or not
     if (!(mask[i] & groupbit)) continue;
     local_group += 1.0;
     const int c = contact_count[i];
@@ -260,7 +299,7 @@ void FixRotationRetard::evaluate(bool apply)
       local_rolling += store[i][STATE];
       continue;
     }
-    const RetardLaw::StepTable &set = store[i][WALL_CONTACTS] > 0.0 ? table_bw : table_bb;
+    const RetardLaw::StepTable &set = c_wall > 0 ? table_bw : table_bb;
     const double k = set.k(c);
     const double lambda = set.lambda(speed_sums[i][VSHEAR] / c);
     store[i][COEFF_K] = k;
@@ -306,5 +345,5 @@ double FixRotationRetard::compute_vector(int n)
 double FixRotationRetard::memory_usage()
 {
   return FixPerAtomStore::memory_usage() +
-      static_cast<double>(nmax_sums) * (NSPEEDS * sizeof(double) + 2 * sizeof(int));
+      static_cast<double>(nmax_sums) * (NSPEEDS * sizeof(double) + 3 * sizeof(int));
 }

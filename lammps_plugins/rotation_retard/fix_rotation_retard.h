@@ -50,13 +50,15 @@ class FixRotationRetard : public FixPerAtomStore {
   std::vector<Fix *> walls;
   class NeighList *list;    // the sweep's own copy of the pair list (pair_contacts sweep)
 
-  // Where the pair contacts come from: the pair style's touch flags (TOUCH),
-  // a sweep of the pair list for overlaps (SWEEP), or the first where the
-  // pair style keeps them (AUTO, the default). The counts are the same.
-  enum class PairContacts { AUTO, TOUCH, SWEEP };
+  // Where the pair contacts come from: the pair style's list of the pairs in
+  // contact (LIST, pair granular/hooke), its touch flags (TOUCH), a sweep of
+  // the pair list for overlaps (SWEEP), or the first of these that the pair
+  // style offers (AUTO, the default). The counts and sums are the same.
+  enum class PairContacts { AUTO, LIST, TOUCH, SWEEP };
   PairContacts pair_contacts;
   PairTouchFlags touch;
   bool from_touch;    // this run reads the touch flags
+  struct PairContactList *contact_list;    // the pair style's, when this run reads it
 
   // Per-atom sums over contacts, owned + ghost (reverse comm): the contact
   // count, and the sums of the speeds [VREL, VSHEAR] where a set reads them.
@@ -68,6 +70,7 @@ class FixRotationRetard : public FixPerAtomStore {
   int *contact_count;
   double **speed_sums;
   int *reads_speeds;    // 1 where the atom's set reads speeds; forward-communicated
+  int *wall_count;      // wall contacts of owned atoms (the output column WALL_CONTACTS)
 
   // local parts of the global vector, reduced on demand
   double local_rolling, local_contacts, local_group, local_removed;
@@ -76,7 +79,11 @@ class FixRotationRetard : public FixPerAtomStore {
 
   void parse_set(const char *name, int &iarg, int narg, char **arg, RetardLaw::Params &p);
   void start_sums_with_walls();
+  template <bool SPEEDS, bool FIRST, bool LAST> void add_wall(class Fix *wall);
   void accumulate_pair_contacts();
+  void accumulate_listed(const struct PairContactList &pairs);
+  void pair_speeds(int i, int j, double dx, double dy, double dz, double rsq, double &vrel,
+                   double &vshear) const;
   template <bool FROM_TOUCH> void accumulate_pairs(class NeighList *pairs, int **touch_flags);
   void build_tables();
   void evaluate(bool apply);

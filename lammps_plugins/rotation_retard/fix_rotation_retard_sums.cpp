@@ -10,6 +10,9 @@
 #include "error.h"
 #include "force.h"
 #include "neigh_list.h"
+#include "update.h"
+
+#include "pair_contact_list.h"
 
 #include "contact_kinematics.h"
 
@@ -17,6 +20,27 @@
 #include <cstring>
 
 using namespace LAMMPS_NS;
+
+// The two speeds of a pair in contact (dx = x_i - x_j, rsq = |dx|^2): the
+// centre relative speed |v_i - v_j| and the slip speed at the contact point.
+inline void FixRotationRetard::pair_speeds(int i, int j, double dx, double dy, double dz,
+                                           double rsq, double &vrel, double &vshear) const
+{
+  double **v = atom->v, **omega = atom->omega;
+  const double *radius = atom->radius;
+  const double v_rel[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
+  const double r = sqrt(rsq);
+  const double rinv = r > 0.0 ? 1.0 / r : 0.0;
+  const double n[3] = {dx * rinv, dy * rinv, dz * rinv};    // from j to i
+  const double ri = radius[i];
+  const double w_sum[3] = {ri * omega[i][0] + radius[j] * omega[j][0],
+                           ri * omega[i][1] + radius[j] * omega[j][1],
+                           ri * omega[i][2] + radius[j] * omega[j][2]};
+  double s[3];
+  Contact::slip(v_rel, w_sum, n, s);
+  vrel = sqrt(Contact::dot(v_rel, v_rel));
+  vshear = sqrt(Contact::dot(s, s));
+}
 
 // Sum over pairs in contact of the contact count and, where the parameter
 // set of either atom reads them, the centre relative speed |v_i - v_j| and
@@ -31,7 +55,13 @@ using namespace LAMMPS_NS;
 // most of a list that reaches a skin beyond the contact distance.
 void FixRotationRetard::accumulate_pair_contacts()
 {
-  if (from_touch) {
+  if (contact_list) {
+    if (!contact_list->current(update->ntimestep, atom->nlocal, atom->nghost))
+      error->one(FLERR, "Fix rotation/retard: pair style {}'s contact list is not from this "
+                 "step's force call (is the pair style's compute turned off?); rerun with "
+                 "pair_contacts sweep", force->pair_style);
+    accumulate_listed(*contact_list);
+  } else if (from_touch) {
     int **flags = nullptr;
     if (!touch.flags(atom, flags))
       error->one(FLERR, "Fix rotation/retard: the touch flags of pair style {} no longer match "
@@ -45,7 +75,7 @@ void FixRotationRetard::accumulate_pair_contacts()
 template <bool FROM_TOUCH>
 void FixRotationRetard::accumulate_pairs(NeighList *pairs, int **touch_flags)
 {
-  double **x = atom->x, **v = atom->v, **omega = atom->omega;
+  double **x = atom->x;
   double *radius = atom->radius;
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
@@ -94,18 +124,8 @@ void FixRotationRetard::accumulate_pairs(NeighList *pairs, int **touch_flags)
         if (!i_reads && !(any_speeds && reads[j])) continue;
       }
 
-      const double v_rel[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
-      const double r = sqrt(rsq);
-      const double rinv = r > 0.0 ? 1.0 / r : 0.0;
-      const double n[3] = {dx * rinv, dy * rinv, dz * rinv};    // from j to i
-      const double ri = radius[i];
-      const double w_sum[3] = {ri * omega[i][0] + radius[j] * omega[j][0],
-                               ri * omega[i][1] + radius[j] * omega[j][1],
-                               ri * omega[i][2] + radius[j] * omega[j][2]};
-      double s[3];
-      Contact::slip(v_rel, w_sum, n, s);
-      const double vrel = sqrt(Contact::dot(v_rel, v_rel));
-      const double vshear = sqrt(Contact::dot(s, s));
+      double vrel, vshear;
+      pair_speeds(i, j, dx, dy, dz, rsq, vrel, vshear);
       vrel_i += vrel;
       vshear_i += vshear;
       i_has_speeds = true;
@@ -122,6 +142,68 @@ void FixRotationRetard::accumulate_pairs(NeighList *pairs, int **touch_flags)
   }
 }
 
+// The same sums from the pair style's list of the pairs in contact: the
+// pairs of the touch-flag pass, in its order (the pair loop's), so the sums
+// are added in the same order and agree to the last bit; but only the pairs
+// in contact are visited, with no per-atom list pointers to chase.
+void FixRotationRetard::accumulate_listed(const PairContactList &pairs)
+{
+  double **x = atom->x;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  int *count = contact_count;
+  const int *reads = reads_speeds;
+  double *speeds = nmax_sums ? &speed_sums[0][0] : nullptr;
+  const int *pair = pairs.pairs;
+  const int npairs = pairs.npairs;
+
+  if (!speeds_used) {
+    for (int k = 0; k < npairs; k++) {
+      const int i = pair[2 * k], j = pair[2 * k + 1];
+      count[i]++;
+      if (newton_pair || j < nlocal) count[j]++;
+    }
+    return;
+  }
+  // i's own speed terms are summed apart and added when its run of pairs
+  // ends, as the touch-flag pass adds them after i's neighbours
+  int i_run = -1;
+  double vrel_i = 0.0, vshear_i = 0.0;
+  bool i_has_speeds = false;
+  for (int k = 0; k < npairs; k++) {
+    const int i = pair[2 * k], j = pair[2 * k + 1];
+    if (i != i_run) {
+      if (i_has_speeds) {
+        speed_sums[i_run][VREL] += vrel_i;
+        speed_sums[i_run][VSHEAR] += vshear_i;
+      }
+      i_run = i;
+      vrel_i = vshear_i = 0.0;
+      i_has_speeds = false;
+    }
+    const bool to_j = newton_pair || j < nlocal;
+    count[i]++;
+    if (to_j) count[j]++;
+    if (!(reads[i] | reads[j])) continue;
+
+    const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+    const double rsq = dx * dx + dy * dy + dz * dz;
+    double vrel, vshear;
+    pair_speeds(i, j, dx, dy, dz, rsq, vrel, vshear);
+    vrel_i += vrel;
+    vshear_i += vshear;
+    i_has_speeds = true;
+    if (to_j) {
+      speeds[NSPEEDS * j + VREL] += vrel;
+      speeds[NSPEEDS * j + VSHEAR] += vshear;
+    }
+  }
+  if (i_has_speeds) {
+    speed_sums[i_run][VREL] += vrel_i;
+    speed_sums[i_run][VSHEAR] += vshear_i;
+  }
+}
+
 // Owned atoms: wall contacts (column 1 of each wall fix's per-atom array),
 // the speed flag, and the wall terms of the sums. Walls are taken as
 // stationary, as every wall of the study-001 scenes is; the contact normal
@@ -129,48 +211,82 @@ void FixRotationRetard::accumulate_pairs(NeighList *pairs, int **touch_flags)
 // outer loop: each wall's array is read front to back, one stream at a time
 // (atom-outer reads one row of every wall per atom: 14 walls in psm.in were
 // 7 % of its loop). The sums come out in the same order, wall by wall.
+// The first wall's pass also starts the sums and the last one also sets the
+// speed flags, so n walls take n passes over the atoms, not n + 2 (these
+// passes are memory traffic, one stream per array; bench_rotation_retard).
 void FixRotationRetard::start_sums_with_walls()
 {
-  double **x = atom->x, **v = atom->v, **omega = atom->omega;
-  double *radius = atom->radius;
   const int nlocal = atom->nlocal;
-
-  for (int i = 0; i < nlocal; i++) {
-    contact_count[i] = 0;
-    speed_sums[i][VREL] = speed_sums[i][VSHEAR] = 0.0;
-  }
-  for (Fix *wall : walls) {
-    double **contact = wall->array_atom;
-    if (!contact) continue;
-    if (!bw_reads_speeds) {
-      for (int i = 0; i < nlocal; i++) contact_count[i] += contact[i][0] > 0.0;
-      continue;
-    }
+  const int nwalls = static_cast<int>(walls.size());
+  if (nwalls == 0) {
     for (int i = 0; i < nlocal; i++) {
-      if (contact[i][0] <= 0.0) continue;
-      double *s = speed_sums[i];
-      contact_count[i]++;
-      double n[3] = {x[i][0] - contact[i][4], x[i][1] - contact[i][5], x[i][2] - contact[i][6]};
-      const double d = sqrt(Contact::dot(n, n));
-      const double dinv = d > 0.0 ? 1.0 / d : 0.0;
-      for (double &component : n) component *= dinv;
-      const double w_sum[3] = {radius[i] * omega[i][0], radius[i] * omega[i][1], radius[i] * omega[i][2]};
-      double slip[3];
-      Contact::slip(v[i], w_sum, n, slip);
-      s[VREL] += sqrt(Contact::dot(v[i], v[i]));
-      s[VSHEAR] += sqrt(Contact::dot(slip, slip));
+      contact_count[i] = 0;
+      speed_sums[i][VREL] = speed_sums[i][VSHEAR] = 0.0;
+      wall_count[i] = 0;
+      reads_speeds[i] = bb_reads_speeds;
     }
   }
-  for (int i = 0; i < nlocal; i++) {
-    const int nwall = contact_count[i];
-    store[i][WALL_CONTACTS] = nwall;
-    reads_speeds[i] = nwall > 0 ? bw_reads_speeds : bb_reads_speeds;
+  for (int w = 0; w < nwalls; w++) {
+    const bool first = w == 0, last = w == nwalls - 1;
+    if (bw_reads_speeds) {
+      if (first && last) add_wall<true, true, true>(walls[w]);
+      else if (first) add_wall<true, true, false>(walls[w]);
+      else if (last) add_wall<true, false, true>(walls[w]);
+      else add_wall<true, false, false>(walls[w]);
+    } else {
+      if (first && last) add_wall<false, true, true>(walls[w]);
+      else if (first) add_wall<false, true, false>(walls[w]);
+      else if (last) add_wall<false, false, true>(walls[w]);
+      else add_wall<false, false, false>(walls[w]);
+    }
   }
   // ghosts collect pair terms for their owners (reverse comm, newton on)
   const int nall = nlocal + atom->nghost;
   if (force->newton_pair && nall > nlocal) {
     memset(contact_count + nlocal, 0, sizeof(int) * (nall - nlocal));
     memset(&speed_sums[nlocal][0], 0, sizeof(double) * NSPEEDS * (nall - nlocal));
+  }
+}
+
+// One wall's pass: FIRST starts the sums (no earlier wall), LAST writes the
+// wall-contact count and the speed flag once every wall is in (an int array:
+// the law's pass copies it into the output row it writes anyway, so this
+// pass does not touch the rows).
+template <bool SPEEDS, bool FIRST, bool LAST>
+void FixRotationRetard::add_wall(Fix *wall)
+{
+  double **x = atom->x, **v = atom->v, **omega = atom->omega;
+  const double *radius = atom->radius;
+  const int nlocal = atom->nlocal;
+  double *const *contact = wall->array_atom;
+  int *count = contact_count;
+  // the wall's array is null on a rank that has never held an atom
+  for (int i = 0; i < nlocal; i++) {
+    const bool touches = contact && contact[i][0] > 0.0;
+    const int c = (FIRST ? 0 : count[i]) + touches;
+    count[i] = c;
+    if (SPEEDS) {
+      double *s = speed_sums[i];
+      if (FIRST) s[VREL] = s[VSHEAR] = 0.0;
+      if (touches) {
+        double n[3] = {x[i][0] - contact[i][4], x[i][1] - contact[i][5], x[i][2] - contact[i][6]};
+        const double d = sqrt(Contact::dot(n, n));
+        const double dinv = d > 0.0 ? 1.0 / d : 0.0;
+        for (double &component : n) component *= dinv;
+        const double w_sum[3] = {radius[i] * omega[i][0], radius[i] * omega[i][1],
+                                 radius[i] * omega[i][2]};
+        double slip[3];
+        Contact::slip(v[i], w_sum, n, slip);
+        s[VREL] += sqrt(Contact::dot(v[i], v[i]));
+        s[VSHEAR] += sqrt(Contact::dot(slip, slip));
+      }
+    } else if (FIRST) {
+      speed_sums[i][VREL] = speed_sums[i][VSHEAR] = 0.0;
+    }
+    if (LAST) {
+      wall_count[i] = c;
+      reads_speeds[i] = c > 0 ? bw_reads_speeds : bb_reads_speeds;
+    }
   }
 }
 

@@ -37,7 +37,7 @@ def test_flow_trajectory_equals_pair_granulars_bit_for_bit(tmp_path, nprocs):
     flow = runs["granular"]
     # a damped, frictional flow in contact with itself and its base
     assert flow["f_retard[1]"].sum() > 100 and flow["f_retard[2]"].sum() > 10
-    assert "pair contacts from pair style granular/hooke's touch flags" in run.output
+    assert "pair contacts from pair style granular/hooke's contact list" in run.output
     assert_identical(runs["granular_hooke"], flow)
 
 

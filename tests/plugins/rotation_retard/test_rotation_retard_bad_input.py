@@ -47,9 +47,12 @@ CASES = [
      "Fix rotation/retard: wall fix 'wall_plain' has no per-atom contact data; add the "
      "'contacts' keyword to it"),
     (f"{BB} {BW} pair_contacts", {},
-     "Fix rotation/retard: keyword 'pair_contacts' needs auto, touch or sweep"),
+     "Fix rotation/retard: keyword 'pair_contacts' needs auto, list, touch or sweep"),
     (f"{BB} {BW} pair_contacts fast", {},
-     "Fix rotation/retard: pair_contacts must be auto, touch or sweep, got 'fast'"),
+     "Fix rotation/retard: pair_contacts must be auto, list, touch or sweep, got 'fast'"),
+    (f"{BB} {BW} pair_contacts list", {},
+     "Fix rotation/retard: pair_contacts list cannot read the pair style's contact list: pair "
+     "style granular keeps no contact list (granular/hooke does, in atomic systems)"),
     (f"{BB} {BW} pair_contacts touch", {"pair": "zero"},
      "Fix rotation/retard: pair_contacts touch cannot read the pair style's touch flags: pair "
      "style zero is not granular, granular/hooke, gran/hooke/history or gran/hertz/history"),
@@ -67,6 +70,16 @@ CASES = [
 def test_bad_input_stops_with_its_message(args, variables, message, refused):
     code, output = refused(DECK, {"args": args, **variables})
     assert code == 1 and f"ERROR: {message}" in output
+
+
+def test_a_contact_list_from_no_force_call_stops_the_run(refused):
+    # pair_modify compute no: the list is never filled; every rank finds it
+    # stale on its own (error->one, no collective check each step)
+    code, output = refused(DECK, {"args": f"{BB} {BW} pair_contacts list", "pair": "hooke_off"})
+    assert code != 0
+    assert ("ERROR on proc 0: Fix rotation/retard: pair style granular/hooke's contact list is "
+            "not from this step's force call (is the pair style's compute turned off?); rerun "
+            "with pair_contacts sweep") in output
 
 
 def test_the_scaffold_itself_runs_with_good_arguments(out):

@@ -15,7 +15,8 @@ from dumpfile import read_last
 from workflows.deck_runner import run_deck
 
 FLOW = "tests/decks/retard_flow.in"
-STYLE = {"granular": "granular", "hooke_history": "gran/hooke/history"}
+STYLE = {"granular": "granular", "granular_hooke": "granular/hooke",
+         "hooke_history": "gran/hooke/history"}
 
 
 def flow(out, pair, pair_contacts, nprocs):
