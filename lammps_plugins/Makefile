@@ -11,7 +11,8 @@ CXXFLAGS := -std=c++17 -O2 -fPIC -DLAMMPS_SMALLBIG -Wall -Wextra -Wno-unused-par
             -Icommon -I$(LMPINC) -I$(VENV)/include -I$(BUILD)
 
 PLUGINS := $(BUILD)/rotationretardplugin.so $(BUILD)/rotnepragerplugin.so $(BUILD)/waltonbraunplugin.so \
-           $(BUILD)/regionsplugin.so $(BUILD)/wallforceplugin.so $(BUILD)/granularhookeplugin.so
+           $(BUILD)/regionsplugin.so $(BUILD)/wallforceplugin.so $(BUILD)/granularhookeplugin.so \
+           $(BUILD)/wallreachplugin.so
 
 all: $(PLUGINS)
 
@@ -50,6 +51,10 @@ $(BUILD)/regionsplugin.so: $(REGIONS_SRC) regions/*.h $(COMMON_H) $(BUILD)/lammp
 WALL_FORCE_SRC := wall_force/compute_wall_gran_force.cpp wall_force/wall_force_plugin.cpp
 $(BUILD)/wallforceplugin.so: $(WALL_FORCE_SRC) wall_force/*.h $(COMMON_H) $(BUILD)/lammps_version.h
 	$(CXX) $(CXXFLAGS) -O3 -shared -o $@.tmp $(WALL_FORCE_SRC) && mv $@.tmp $@
+
+WALL_REACH_SRC := wall_reach/fix_wall_reach.cpp wall_reach/wall_reach_plugin.cpp
+$(BUILD)/wallreachplugin.so: $(WALL_REACH_SRC) wall_reach/*.h $(COMMON_H) $(BUILD)/lammps_version.h
+	$(CXX) $(CXXFLAGS) -O3 -shared -o $@.tmp $(WALL_REACH_SRC) && mv $@.tmp $@
 
 GRANULAR_HOOKE_SRC := granular_hooke/pair_granular_hooke.cpp granular_hooke/granular_hooke_plugin.cpp
 # (no -march=native or -ffast-math: the contact must round as pair granular's does)
