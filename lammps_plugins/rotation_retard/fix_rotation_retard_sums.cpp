@@ -260,9 +260,15 @@ void FixRotationRetard::add_wall(Fix *wall)
   const int nlocal = atom->nlocal;
   double *const *contact = wall->array_atom;
   int *count = contact_count;
+  // A wall fix clears every row of its array each step and fills the rows
+  // of the atoms of its group in contact: an atom outside the group has no
+  // contact, known from its mask (one int) without loading its row (64
+  // bytes). Walls on fix wall/reach's groups leave most atoms out.
+  const int *mask = atom->mask;
+  const int wall_bit = wall->groupbit;
   // the wall's array is null on a rank that has never held an atom
   for (int i = 0; i < nlocal; i++) {
-    const bool touches = contact && contact[i][0] > 0.0;
+    const bool touches = contact && (mask[i] & wall_bit) && contact[i][0] > 0.0;
     const int c = (FIRST ? 0 : count[i]) + touches;
     count[i] = c;
     if (SPEEDS) {

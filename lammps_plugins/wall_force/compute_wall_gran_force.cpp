@@ -75,9 +75,12 @@ void ComputeWallGranForce::compute_vector()
                  update->ntimestep);
     double fx = 0.0, fy = 0.0, fz = 0.0;
     double **contact = wall->array_atom;
+    // the wall fills only the rows of the atoms of its own group (the rest
+    // are cleared): both bits are read from the mask before any row
+    const int both = groupbit | wall->groupbit;
     if (contact) {
       for (int i = 0; i < nlocal; i++) {
-        if (!(mask[i] & groupbit) || contact[i][0] <= 0.0) continue;
+        if ((mask[i] & both) != both || contact[i][0] <= 0.0) continue;
         fx += contact[i][1];
         fy += contact[i][2];
         fz += contact[i][3];
