@@ -82,8 +82,8 @@ class FixRotationRetard : public FixPerAtomStore {
   template <bool SPEEDS, bool FIRST, bool LAST> void add_wall(class Fix *wall);
   void accumulate_pair_contacts();
   void accumulate_listed(const struct PairContactList &pairs);
-  void pair_speeds(int i, int j, double dx, double dy, double dz, double rsq, double &vrel,
-                   double &vshear) const;
+  void add_pair_speeds(int i, int j, double dx, double dy, double dz, double rsq, bool to_j,
+                       double &vrel_i, double &vshear_i);
   template <bool FROM_TOUCH> void accumulate_pairs(class NeighList *pairs, int **touch_flags);
   void build_tables();
   void evaluate(bool apply);

@@ -21,10 +21,12 @@
 
 using namespace LAMMPS_NS;
 
-// The two speeds of a pair in contact (dx = x_i - x_j, rsq = |dx|^2): the
-// centre relative speed |v_i - v_j| and the slip speed at the contact point.
-inline void FixRotationRetard::pair_speeds(int i, int j, double dx, double dy, double dz,
-                                           double rsq, double &vrel, double &vshear) const
+// The two speeds of a pair in contact (dx = x_i - x_j, rsq = |dx|^2), the
+// centre relative speed |v_i - v_j| and the slip speed at the contact point:
+// added to i's running sums, and to j's sums where this rank keeps them.
+inline void FixRotationRetard::add_pair_speeds(int i, int j, double dx, double dy, double dz,
+                                               double rsq, bool to_j, double &vrel_i,
+                                               double &vshear_i)
 {
   double **v = atom->v, **omega = atom->omega;
   const double *radius = atom->radius;
@@ -38,8 +40,15 @@ inline void FixRotationRetard::pair_speeds(int i, int j, double dx, double dy, d
                            ri * omega[i][2] + radius[j] * omega[j][2]};
   double s[3];
   Contact::slip(v_rel, w_sum, n, s);
-  vrel = sqrt(Contact::dot(v_rel, v_rel));
-  vshear = sqrt(Contact::dot(s, s));
+  const double vrel = sqrt(Contact::dot(v_rel, v_rel));
+  const double vshear = sqrt(Contact::dot(s, s));
+  vrel_i += vrel;
+  vshear_i += vshear;
+  if (to_j) {    // the rows are contiguous: no row-pointer load per j
+    double *row_j = &speed_sums[0][0] + NSPEEDS * j;
+    row_j[VREL] += vrel;
+    row_j[VSHEAR] += vshear;
+  }
 }
 
 // Sum over pairs in contact of the contact count and, where the parameter
@@ -82,7 +91,6 @@ void FixRotationRetard::accumulate_pairs(NeighList *pairs, int **touch_flags)
   const bool any_speeds = speeds_used;
   int *count = contact_count;
   const int *reads = reads_speeds;
-  double *speeds = nmax_sums ? &speed_sums[0][0] : nullptr;    // contiguous rows: no pointer chase per j
 
   for (int ii = 0; ii < pairs->inum; ii++) {
     const int i = pairs->ilist[ii];
@@ -124,15 +132,8 @@ void FixRotationRetard::accumulate_pairs(NeighList *pairs, int **touch_flags)
         if (!i_reads && !(any_speeds && reads[j])) continue;
       }
 
-      double vrel, vshear;
-      pair_speeds(i, j, dx, dy, dz, rsq, vrel, vshear);
-      vrel_i += vrel;
-      vshear_i += vshear;
+      add_pair_speeds(i, j, dx, dy, dz, rsq, to_j, vrel_i, vshear_i);
       i_has_speeds = true;
-      if (to_j) {
-        speeds[NSPEEDS * j + VREL] += vrel;
-        speeds[NSPEEDS * j + VSHEAR] += vshear;
-      }
     }
     count[i] += count_i;
     if (i_has_speeds) {
@@ -153,7 +154,6 @@ void FixRotationRetard::accumulate_listed(const PairContactList &pairs)
   const int newton_pair = force->newton_pair;
   int *count = contact_count;
   const int *reads = reads_speeds;
-  double *speeds = nmax_sums ? &speed_sums[0][0] : nullptr;
   const int *pair = pairs.pairs;
   const int npairs = pairs.npairs;
 
@@ -188,15 +188,8 @@ void FixRotationRetard::accumulate_listed(const PairContactList &pairs)
 
     const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
     const double rsq = dx * dx + dy * dy + dz * dz;
-    double vrel, vshear;
-    pair_speeds(i, j, dx, dy, dz, rsq, vrel, vshear);
-    vrel_i += vrel;
-    vshear_i += vshear;
+    add_pair_speeds(i, j, dx, dy, dz, rsq, to_j, vrel_i, vshear_i);
     i_has_speeds = true;
-    if (to_j) {
-      speeds[NSPEEDS * j + VREL] += vrel;
-      speeds[NSPEEDS * j + VSHEAR] += vshear;
-    }
   }
   if (i_has_speeds) {
     speed_sums[i_run][VREL] += vrel_i;
