@@ -24,9 +24,10 @@ using namespace LAMMPS_NS;
 // The two speeds of a pair in contact (dx = x_i - x_j, rsq = |dx|^2), the
 // centre relative speed |v_i - v_j| and the slip speed at the contact point:
 // added to i's running sums, and to j's sums where this rank keeps them.
-inline void FixRotationRetard::add_pair_speeds(int i, int j, double dx, double dy, double dz,
-                                               double rsq, bool to_j, double &vrel_i,
-                                               double &vshear_i)
+// (always inlined: it sits in the pair passes' inner loops)
+__attribute__((always_inline)) inline void FixRotationRetard::add_pair_speeds(
+    int i, int j, double dx, double dy, double dz, double rsq, bool to_j, double &vrel_i,
+    double &vshear_i)
 {
   double **v = atom->v, **omega = atom->omega;
   const double *radius = atom->radius;
@@ -257,11 +258,12 @@ void FixRotationRetard::add_wall(Fix *wall)
   // of the atoms of its group in contact: an atom outside the group has no
   // contact, known from its mask (one int) without loading its row (64
   // bytes). Walls on fix wall/reach's groups leave most atoms out.
+  // (A wall on group all: no mask to read.)
   const int *mask = atom->mask;
-  const int wall_bit = wall->groupbit;
+  const int wall_bit = wall->igroup == 0 ? 0 : wall->groupbit;
   // the wall's array is null on a rank that has never held an atom
   for (int i = 0; i < nlocal; i++) {
-    const bool touches = contact && (mask[i] & wall_bit) && contact[i][0] > 0.0;
+    const bool touches = contact && (!wall_bit || (mask[i] & wall_bit)) && contact[i][0] > 0.0;
     const int c = (FIRST ? 0 : count[i]) + touches;
     count[i] = c;
     if (SPEEDS) {
