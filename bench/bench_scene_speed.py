@@ -5,7 +5,10 @@
                                       [--variant LABEL:NAME=VALUE[,NAME=VALUE...] ...]
 
 Stock: the wheel's own ``share/lammps/bench/in.chute`` (32,000 atoms,
-gran/hooke/history), run for ``--stock-steps`` steps. Scenes: each deck at
+gran/hooke/history), run for ``--stock-steps`` steps before the scenes and
+again after them; the ratio is taken against the faster of the two (a
+single stock run of a few seconds ranged over 12-18 M atom-steps/s on 2
+ranks on this shared machine, while the scenes' loops held). Scenes: each deck at
 the preset with its own defaults (``--set`` passes variables to every scene,
 e.g. ``skin=0.006``); each deck's flow is its last run (the fill and settle
 runs before it are not timed). For each it
@@ -142,9 +145,13 @@ def main(argv=None) -> int:
             for label, settings in args.variant:
                 rows[f"{scene} {label}"] = time_scene(scene, work / label, args.preset, args.np,
                                                       {**dict(args.set), **settings})
-    stock = rows["stock in.chute"]["rate"]
+        rows["stock in.chute, again"] = time_stock(work, args.stock_steps, args.np)
+    # the faster of the two stock runs, one before and one after the scenes:
+    # the less disturbed on a shared machine, and the stricter ratio
+    stock = max(rows["stock in.chute"]["rate"], rows["stock in.chute, again"]["rate"])
     print(f"atom-steps per second on {args.np} rank(s), preset {args.preset}"
-          + (f", {' '.join(f'{k}={v}' for k, v in args.set)}" if args.set else ""))
+          + (f", {' '.join(f'{k}={v}' for k, v in args.set)}" if args.set else "")
+          + "; x stock: against the faster stock run")
     width = max(16, *(len(name) for name in rows))
     header = f"{'run':{width}s} {'atoms':>6s} {'steps':>6s} {'loop s':>8s} {'M atom-steps/s':>15s} {'x stock':>8s} " + \
              " ".join(f"{s:>7s}" for s in SECTIONS)
