@@ -138,16 +138,13 @@ void FixWallReach::post_neighbor()
 
 void FixWallReach::update_groups()
 {
-  if (std::isinf(margin)) {    // every atom of the fix's group is within reach
-    int *mask = atom->mask;
-    const int nlocal = atom->nlocal;
-    for (const Reach &r : reaches)
-      for (int i = 0; i < nlocal; i++)
-        mask[i] = (mask[i] & groupbit) ? (mask[i] | r.bit) : (mask[i] & ~r.bit);
-    counted = false;
-    return;
-  }
   for (const Reach &r : reaches) {
+    if (std::isinf(margin)) {    // every atom of the fix's group is within reach
+      int *mask = atom->mask;
+      for (int i = 0; i < atom->nlocal; i++)
+        mask[i] = (mask[i] & groupbit) ? (mask[i] | r.bit) : (mask[i] & ~r.bit);
+      continue;
+    }
     switch (r.style) {
       case XPLANE: update_plane<0>(r); break;
       case YPLANE: update_plane<1>(r); break;
