@@ -43,16 +43,32 @@ def test_tiny_chute_with_dam_produces_forces_dump_and_snapshots(out, nprocs):
     assert run.record()["nprocs"] == nprocs
 
 
-def test_tiny_chute_in_a_fitted_box_keeps_the_reference_dam_force(out):
-    """-var box fit (the box shrink-wraps the balls): the same physics but for
-    round-off, so the reference seed's dam force within the seeds' scatter."""
+def test_tiny_chute_in_the_fixed_box_keeps_the_reference_dam_force(out):
+    """-var box fixed (the chute's bounding box, not the default box that
+    shrink-wraps the balls): the same physics but for round-off, so the
+    reference seed's dam force within the seeds' scatter."""
     ref = load("chute")
-    run_deck(CHUTE, out, {"dam": 1, "t_flow": 1.3, "seed": ref["seed"], "box": "fit"})
+    run_deck(CHUTE, out, {"dam": 1, "t_flow": 1.3, "seed": ref["seed"], "box": "fixed"})
     dam = Impact(normal=dam_normal(40.0)).run([read_force_file(out / "forces.txt")]).results
     for name, value in (("impulse", dam["impulse_normal"]), ("time_of_peak", dam["time_of_peak"]),
                         ("peak_dam_force", dam["peak_normal"])):
         q = ref["quantities"][name]
         assert abs(value - q["reference"]) <= q["tolerance"], name
+
+
+def _dump_boundary(path):
+    with open(path) as dump:
+        return next(line for line in dump if line.startswith("ITEM: BOX BOUNDS")).split()[3:]
+
+
+@pytest.mark.parametrize("variables,boundary", [
+    ({}, ["ss", "ss", "ss"]),                                  # the default: a fitted box
+    ({"lost": "warn"}, ["ff", "ff", "fm"]),                    # lost balls kept count of: the fixed box
+    ({"box": "fixed"}, ["ff", "ff", "fm"]),
+])
+def test_the_box_is_fitted_unless_fixed_or_lost_balls_may_be_kept(out, variables, boundary):
+    run_deck(CHUTE, out, {"t_flow": 0.02, "frame_dt": 0.01, **variables})
+    assert _dump_boundary(out / "dump.flow") == boundary
 
 
 @pytest.mark.parametrize("box,message", [
