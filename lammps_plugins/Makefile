@@ -58,7 +58,8 @@ WALL_REACH_SRC := wall_reach/fix_wall_reach.cpp wall_reach/wall_reach_plugin.cpp
 $(BUILD)/wallreachplugin.so: $(WALL_REACH_SRC) wall_reach/*.h $(COMMON_H) $(BUILD)/lammps_version.h
 	$(CXX) $(CXXFLAGS) -O3 -shared -o $@.tmp $(WALL_REACH_SRC) && mv $@.tmp $@
 
-GRANULAR_HOOKE_SRC := granular_hooke/pair_granular_hooke.cpp granular_hooke/granular_hooke_plugin.cpp
+GRANULAR_HOOKE_SRC := granular_hooke/pair_granular_hooke.cpp granular_hooke/fix_wall_gran_hooke.cpp \
+                      granular_hooke/granular_hooke_plugin.cpp
 # (no -march=native or -ffast-math: the contact must round as pair granular's does)
 $(BUILD)/granularhookeplugin.so: $(GRANULAR_HOOKE_SRC) granular_hooke/*.h $(COMMON_H) $(BUILD)/lammps_version.h
 	$(CXX) $(CXXFLAGS) -O3 -shared -o $@.tmp $(GRANULAR_HOOKE_SRC) && mv $@.tmp $@

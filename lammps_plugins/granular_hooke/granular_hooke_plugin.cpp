@@ -1,7 +1,8 @@
-/* Registers pair_style granular/hooke with LAMMPS. */
+/* Registers pair_style granular/hooke and fix wall/gran/hooke with LAMMPS. */
 
 #include "plugin_api.h"
 #include "lammps_version.h"
+#include "fix_wall_gran_hooke.h"
 #include "pair_granular_hooke.h"
 
 using namespace LAMMPS_NS;
@@ -9,6 +10,11 @@ using namespace LAMMPS_NS;
 static Pair *pair_creator(LAMMPS *lmp)
 {
   return new PairGranularHooke(lmp);
+}
+
+static Fix *wall_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new FixWallGranHooke(lmp, argc, argv);
 }
 
 extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
@@ -22,5 +28,12 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.name = "granular/hooke";
   plugin.info = "pair granular's hooke + linear_history model, inlined " GRANULAR_AVALANCHES_VERSION;
   plugin.creator.v1 = (lammpsplugin_factory1 *) &pair_creator;
+  (*reg)(&plugin, lmp);
+
+  plugin.style = "fix";
+  plugin.name = "wall/gran/hooke";
+  plugin.info = "fix wall/gran(/region)'s planes and regions for the same model, inlined " GRANULAR_AVALANCHES_VERSION;
+  plugin.creator.v1 = nullptr;
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &wall_creator;
   (*reg)(&plugin, lmp);
 }

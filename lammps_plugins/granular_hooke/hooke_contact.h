@@ -60,23 +60,26 @@ inline void rotate_rescale(double *v, const double *n)
 struct Result {
   double force[3];       // on i
   double torque_i[3];
-  double torque_j[3];
+  double torque_j[3];    // (pairs only)
 };
 
-// A touching pair (rsq < (radi + radj)^2): dx = x_i - x_j, v and omega of
-// both, the effective mass, the step; history xi is advanced when `advance`
-// (not on the setup force call, as pair granular).
-// (always inlined: called once per touching pair from the pair loop)
-__attribute__((always_inline)) inline void contact(const Coeffs &c, const double *dx, double rsq, double radi, double radj,
-                    const double *vi, const double *vj, const double *wi, const double *wj,
-                    double meff, double dt, bool advance, double *xi, Result &out)
+// One touching contact of i with j (a ball, or a wall as LAMMPS's granular
+// walls model it): dx = x_i - x_j, r = |dx|, radsum the distance at first
+// touch, v and omega of both, the effective mass, the step; history xi is
+// advanced when `advance` (not on the setup force call, as pair granular).
+// WALL: LAMMPS's GranularModel::calculate_forces for a wall contact (fix
+// wall/gran, wall/gran/region): i's torque arm is its radius, where a pair's
+// is r_i - delta/2 on each side.
+// (always inlined: called once per touching contact from the force loops)
+template <bool WALL>
+__attribute__((always_inline)) inline void contact_at(const Coeffs &c, const double *dx, double r, double radsum,
+                    double radi, double radj, const double *vi, const double *vj, const double *wi,
+                    const double *wj, double meff, double dt, bool advance, double *xi, Result &out)
 {
   constexpr double EPSILON = 1e-10;    // LAMMPS's threshold for rotating the history
-  const double r = std::sqrt(rsq);
   const double rinv = 1.0 / r;
-  const double delta = radi + radj - r;
+  const double delta = radsum - r;
   const double n[3] = {dx[0] * rinv, dx[1] * rinv, dx[2] * rinv};
-
   const double vr[3] = {vi[0] - vj[0], vi[1] - vj[1], vi[2] - vj[2]};
   const double vnnr = vr[0] * n[0] + vr[1] * n[1] + vr[2] * n[2];
   const double vt[3] = {vr[0] - vnnr * n[0], vr[1] - vnnr * n[1], vr[2] - vnnr * n[2]};
@@ -128,11 +131,24 @@ __attribute__((always_inline)) inline void contact(const Coeffs &c, const double
   // torque -(n x F_t) about each centre, at its distance to the contact point
   const double t[3] = {-(n[1] * fs[2] - n[2] * fs[1]), -(n[2] * fs[0] - n[0] * fs[2]),
                        -(n[0] * fs[1] - n[1] * fs[0])};
+  if (WALL) {
+    for (int k = 0; k < 3; k++) out.torque_i[k] = radi * t[k];
+    return;
+  }
   const double arm_i = radi - 0.5 * delta, arm_j = radj - 0.5 * delta;
   for (int k = 0; k < 3; k++) {
     out.torque_i[k] = arm_i * t[k];
     out.torque_j[k] = arm_j * t[k];
   }
+}
+
+// A touching pair (rsq < (radi + radj)^2), as pair granular computes it.
+__attribute__((always_inline)) inline void contact(const Coeffs &c, const double *dx, double rsq, double radi, double radj,
+                    const double *vi, const double *vj, const double *wi, const double *wj,
+                    double meff, double dt, bool advance, double *xi, Result &out)
+{
+  contact_at<false>(c, dx, std::sqrt(rsq), radi + radj, radi, radj, vi, vj, wi, wj, meff, dt, advance, xi,
+                    out);
 }
 
 }    // namespace HookeContact

@@ -11,6 +11,7 @@
 #include "update.h"
 #include "utils.h"
 
+#include "hooke_args.h"
 #include "neigh_history_head.h"
 #include "plugin_args.h"
 #include "size_list_cutoff.h"
@@ -29,7 +30,7 @@ namespace {
 const char HISTORY_ID[] = "NEIGH_HISTORY_GRANULAR_HOOKE";
 const char PLACEHOLDER_ID[] = "NEIGH_HISTORY_GRANULAR_HOOKE_DUMMY";
 constexpr int HISTORY_SIZE = 3;    // the tangential spring xi
-enum { KN, E_OR_GAMMA, KT, XT, MU, NGIVEN };
+using HookeArgs::NGIVEN;
 }    // namespace
 
 PairGranularHooke::PairGranularHooke(LAMMPS *lmp) :
@@ -89,52 +90,7 @@ void PairGranularHooke::coeff(int narg, char **arg)
     error->all(FLERR, "{}: pair_coeff expects I J hooke kn e damping coeff_restitution|"
                "mass_velocity tangential linear_history kt xt mu", what);
   if (!allocated) allocate();
-  double numbers[NGIVEN];
-  numbers[KN] = PluginArgs::number(error, what + ": hooke kn", arg[3]);
-  numbers[E_OR_GAMMA] = PluginArgs::number(error, what + ": hooke damping coefficient", arg[4]);
-  int damping = -1;
-  bool tangential = false;
-  for (int iarg = 5; iarg < narg;) {
-    if (strcmp(arg[iarg], "damping") == 0) {
-      if (iarg + 1 >= narg) error->all(FLERR, "{}: damping needs a model", what);
-      if (damping >= 0) error->all(FLERR, "{}: damping given twice", what);
-      if (strcmp(arg[iarg + 1], "coeff_restitution") == 0)
-        damping = HookeContact::COEFF_RESTITUTION;
-      else if (strcmp(arg[iarg + 1], "mass_velocity") == 0)
-        damping = HookeContact::MASS_VELOCITY;
-      else
-        error->all(FLERR, "{}: damping must be coeff_restitution or mass_velocity, got '{}' (use "
-                   "pair_style granular for the others)", what, arg[iarg + 1]);
-      iarg += 2;
-    } else if (strcmp(arg[iarg], "tangential") == 0) {
-      if (tangential) error->all(FLERR, "{}: tangential given twice", what);
-      if (iarg + 4 >= narg || strcmp(arg[iarg + 1], "linear_history") != 0)
-        error->all(FLERR, "{}: tangential must be linear_history kt xt mu (use pair_style "
-                   "granular for the others)", what);
-      numbers[KT] = PluginArgs::number(error, what + ": linear_history kt", arg[iarg + 2]);
-      numbers[XT] = PluginArgs::number(error, what + ": linear_history xt", arg[iarg + 3]);
-      numbers[MU] = PluginArgs::number(error, what + ": linear_history mu", arg[iarg + 4]);
-      tangential = true;
-      iarg += 5;
-    } else {
-      error->all(FLERR, "{}: keyword '{}' is not supported (only damping and tangential; use "
-                 "pair_style granular for rolling, twisting, heat, cutoffs or limit_damping)",
-                 what, arg[iarg]);
-    }
-  }
-  if (damping < 0)
-    error->all(FLERR, "{}: damping coeff_restitution or damping mass_velocity is required (pair "
-               "granular's default, viscoelastic, is not supported)", what);
-  if (!tangential) error->all(FLERR, "{}: tangential linear_history kt xt mu is required", what);
-  if (numbers[KN] < 0.0) error->all(FLERR, "{}: hooke kn must be >= 0, got {}", what, arg[3]);
-  if (damping == HookeContact::COEFF_RESTITUTION &&
-      !(numbers[E_OR_GAMMA] > 0.0 && numbers[E_OR_GAMMA] <= 1.0))
-    error->all(FLERR, "{}: the coefficient of restitution must be in (0, 1], got {}", what, arg[4]);
-  if (numbers[E_OR_GAMMA] < 0.0)
-    error->all(FLERR, "{}: hooke damping coefficient must be >= 0, got {}", what, arg[4]);
-  if (numbers[KT] <= 0.0) error->all(FLERR, "{}: linear_history kt must be > 0", what);
-  if (numbers[XT] < 0.0 || numbers[MU] < 0.0)
-    error->all(FLERR, "{}: linear_history xt and mu must be >= 0", what);
+  const HookeArgs::Model model = HookeArgs::parse(error, what, narg, arg, 2, false);
 
   int ilo, ihi, jlo, jhi;
   utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
@@ -142,7 +98,7 @@ void PairGranularHooke::coeff(int narg, char **arg)
   int count = 0;
   for (int i = ilo; i <= ihi; i++)
     for (int j = MAX(jlo, i); j <= jhi; j++) {
-      set_coeffs(i, j, numbers, damping);
+      set_coeffs(i, j, model.numbers, model.damping);
       setflag[i][j] = 1;
       count++;
     }
@@ -151,15 +107,7 @@ void PairGranularHooke::coeff(int narg, char **arg)
 
 void PairGranularHooke::set_coeffs(int i, int j, const double *numbers, int damping)
 {
-  HookeContact::Coeffs c;
-  c.kn = numbers[KN];
-  c.damping = damping;
-  c.damp = damping == HookeContact::COEFF_RESTITUTION
-      ? HookeContact::restitution_damping(numbers[E_OR_GAMMA])
-      : numbers[E_OR_GAMMA];
-  c.kt = numbers[KT];
-  c.xt = numbers[XT];
-  c.mu = numbers[MU];
+  const HookeContact::Coeffs c = HookeArgs::coeffs(numbers, damping);
   coeffs[i][j] = coeffs[j][i] = c;
   // as written, for restart files (i <= j: the pairs write_restart visits)
   double *row = given[i * (atom->ntypes + 1) + j];

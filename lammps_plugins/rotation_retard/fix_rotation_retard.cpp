@@ -172,9 +172,10 @@ void FixRotationRetard::init()
   for (const auto &wid : wall_ids) {
     Fix *wall = modify->get_fix_by_id(wid);
     if (!wall) error->all(FLERR, "Fix rotation/retard: walls names fix ID '{}', which does not exist", wid);
-    if (strcmp(wall->style, "wall/gran") != 0 && strcmp(wall->style, "wall/gran/region") != 0)
-      error->all(FLERR, "Fix rotation/retard: walls fix '{}' has style {}, expected wall/gran or "
-                 "wall/gran/region", wid, wall->style);
+    if (strcmp(wall->style, "wall/gran") != 0 && strcmp(wall->style, "wall/gran/region") != 0 &&
+        strcmp(wall->style, "wall/gran/hooke") != 0)
+      error->all(FLERR, "Fix rotation/retard: walls fix '{}' has style {}, expected wall/gran, "
+                 "wall/gran/region or wall/gran/hooke", wid, wall->style);
     if (!wall->peratom_flag || wall->size_peratom_cols < 8)
       error->all(FLERR, "Fix rotation/retard: wall fix '{}' has no per-atom contact data; add "
                  "the 'contacts' keyword to it", wid);

@@ -22,7 +22,7 @@ def test_doc_page_follows_the_template(page):
 
 def test_every_plugin_style_has_a_page():
     assert sorted(p.stem for p in DOC.glob("*.rst")) == ["compute_wall_gran_force", "fix_rotation_retard",
-                                                         "fix_rotne_prager", "fix_wall_reach",
+                                                         "fix_rotne_prager", "fix_wall_gran_hooke", "fix_wall_reach",
                                                          "pair_gran_walton_braun",
                                                          "pair_granular_hooke", "region_block_rotated",
                                                          "region_chute_bed"]

@@ -41,7 +41,7 @@ CASES = [
     (f"{BB} {BW} walls 1 nowall", {},
      "Fix rotation/retard: walls names fix ID 'nowall', which does not exist"),
     (f"{BB} {BW} walls 1 gravity", {},
-     "Fix rotation/retard: walls fix 'gravity' has style gravity, expected wall/gran or "
+     "Fix rotation/retard: walls fix 'gravity' has style gravity, expected wall/gran, "
      "wall/gran/region"),
     (f"{BB} {BW} walls 1 wall_plain", {},
      "Fix rotation/retard: wall fix 'wall_plain' has no per-atom contact data; add the "

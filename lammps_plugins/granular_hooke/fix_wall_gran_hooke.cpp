@@ -1,0 +1,448 @@
+#include "fix_wall_gran_hooke.h"
+
+#include "atom.h"
+#include "domain.h"
+#include "error.h"
+#include "memory.h"
+#include "modify.h"
+#include "neighbor.h"
+#include "region.h"
+#include "update.h"
+
+#include "hooke_args.h"
+
+#include <cmath>
+#include <cstring>
+#include <string>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+namespace {
+constexpr double BIG = 1.0e20;    // fix wall/gran's position of a NULL plane
+constexpr int HISTORY = 3;        // the tangential spring xi
+constexpr int ROW = 8;            // the contact row: flag, force (3), contact point (3), radius
+const char WHAT[] = "Fix wall/gran/hooke";
+}    // namespace
+
+// fix ID group wall/gran/hooke granular hooke kn e damping D tangential linear_history kt xt mu
+//     xplane|yplane|zplane lo hi | region ID  [contacts]
+FixWallGranHooke::FixWallGranHooke(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), idregion(nullptr), region(nullptr), slots(1), dt(0.0), ncontact(nullptr),
+    walls(nullptr), history(nullptr), row_set(nullptr), slot_of(nullptr), dynamic_groups(false),
+    members_nlocal(-1)
+{
+  const std::string what = WHAT;
+  if (narg < 6 || strcmp(arg[3], "granular") != 0 || strcmp(arg[4], "hooke") != 0)
+    error->all(FLERR, "{}: expects granular hooke kn e damping coeff_restitution|mass_velocity "
+               "tangential linear_history kt xt mu, then xplane|yplane|zplane lo hi or region ID "
+               "(use fix wall/gran or wall/gran/region for other models)", what);
+  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
+    error->all(FLERR, "{} requires atom style sphere", what);
+  if (narg < 7) error->all(FLERR, "{}: hooke needs kn and e", what);
+  const HookeArgs::Model model = HookeArgs::parse(error, what, narg, arg, 4, true);
+  coeffs = HookeArgs::coeffs(model.numbers, model.damping);
+
+  int iarg = model.next;
+  if (iarg >= narg) error->all(FLERR, "{}: the wall is missing: xplane|yplane|zplane lo hi or region ID", what);
+  const char *style = arg[iarg];
+  if (strcmp(style, "xplane") == 0 || strcmp(style, "yplane") == 0 || strcmp(style, "zplane") == 0) {
+    wallstyle = style[0] - 'x';
+    if (iarg + 2 >= narg) error->all(FLERR, "{}: {} needs lo and hi (a number or NULL)", what, style);
+    lo = strcmp(arg[iarg + 1], "NULL") == 0 ? -BIG
+        : PluginArgs::number(error, what + ": " + style + " lo", arg[iarg + 1]);
+    hi = strcmp(arg[iarg + 2], "NULL") == 0 ? BIG
+        : PluginArgs::number(error, what + ": " + style + " hi", arg[iarg + 2]);
+    if (lo == -BIG && hi == BIG) error->all(FLERR, "{}: {} NULL NULL is no wall", what, style);
+    if (lo != -BIG && hi != BIG && lo >= hi)
+      error->all(FLERR, "{}: {} lo must be below hi, got {} {}", what, style, arg[iarg + 1], arg[iarg + 2]);
+    iarg += 3;
+  } else if (strcmp(style, "region") == 0) {
+    wallstyle = REGION;
+    if (iarg + 1 >= narg) error->all(FLERR, "{}: region needs a region ID", what);
+    region = domain->get_region_by_id(arg[iarg + 1]);
+    if (!region) error->all(FLERR, "{}: region {} does not exist", what, arg[iarg + 1]);
+    idregion = utils::strdup(arg[iarg + 1]);
+    slots = region->tmax;
+    iarg += 2;
+  } else {
+    error->all(FLERR, "{}: the wall must be xplane, yplane, zplane or region, got '{}' (zcylinder: "
+               "use fix wall/gran)", what, style);
+  }
+  bool contacts = false;
+  for (; iarg < narg; iarg++) {
+    if (strcmp(arg[iarg], "contacts") == 0) {
+      if (contacts) error->all(FLERR, "{}: contacts given twice", what);
+      contacts = true;
+    } else {
+      error->all(FLERR, "{}: keyword '{}' is not supported (only contacts; wiggle, shear and "
+                 "temperature: use fix wall/gran)", what, arg[iarg]);
+    }
+  }
+
+  if (contacts) {
+    peratom_flag = 1;
+    size_peratom_cols = ROW;
+    peratom_freq = 1;
+  }
+  create_attribute = 1;
+  restart_peratom = 1;
+  slot_of = new int[slots];
+  grow_arrays(atom->nmax);
+  atom->add_callback(Atom::GROW);
+  atom->add_callback(Atom::RESTART);
+  for (int i = 0; i < atom->nlocal; i++) set_arrays(i);
+}
+
+FixWallGranHooke::~FixWallGranHooke()
+{
+  if (copymode) return;
+  atom->delete_callback(id, Atom::GROW);
+  atom->delete_callback(id, Atom::RESTART);
+  delete[] idregion;
+  delete[] slot_of;
+  memory->destroy(ncontact);
+  memory->destroy(walls);
+  memory->destroy(history);
+  memory->destroy(row_set);
+  memory->destroy(array_atom);
+}
+
+int FixWallGranHooke::setmask()
+{
+  return POST_FORCE;
+}
+
+void FixWallGranHooke::init()
+{
+  dt = update->dt;
+  if (utils::strmatch(update->integrate_style, "^respa"))
+    error->all(FLERR, "{} does not support run_style respa: use fix wall/gran", WHAT);
+  for (const char *rigid : {"^rigid", "^poems"})
+    if (!modify->get_fix_by_style(rigid).empty())
+      error->all(FLERR, "{} does not support rigid bodies (their masses): use fix wall/gran", WHAT);
+  // a dynamic group (fix GROUP) may change members between rebuilds
+  dynamic_groups = !modify->get_fix_by_style("^GROUP$").empty();
+  members_nlocal = -1;
+  if (wallstyle == REGION) {
+    region = domain->get_region_by_id(idregion);
+    if (!region) error->all(FLERR, "{}: region {} does not exist", WHAT, idregion);
+    if (region->tmax != slots)
+      error->all(FLERR, "{}: region {} changed since the fix was defined", WHAT, idregion);
+    if (region->dynamic_check())
+      error->all(FLERR, "{}: region {} moves; this fix takes fixed walls (use fix wall/gran/region)",
+                 WHAT, idregion);
+  }
+}
+
+void FixWallGranHooke::setup(int vflag)
+{
+  post_force(vflag);
+}
+
+void FixWallGranHooke::reset_dt()
+{
+  dt = update->dt;
+}
+
+// The contact rows are cleared where they were set (fix wall/gran clears
+// every atom's row at every step, the larger part of its cost with many
+// walls and few atoms touching each).
+void FixWallGranHooke::post_force(int)
+{
+  if (wallstyle == REGION)
+    region_forces();
+  else
+    plane_forces();
+}
+
+// The atoms of the group, in order, in `members`. Atoms change places, and
+// fix wall/reach's groups their members, only where the neighbour lists are
+// rebuilt (or between runs), so the list is kept between rebuilds unless a
+// dynamic group may change it at any step. Rows set on the last step belong
+// to its members; at a rebuild every atom's flag is read.
+void FixWallGranHooke::gather_members()
+{
+  const int nlocal = atom->nlocal;
+  const bool same_atoms = neighbor->ago > 0 && !update->setupflag && !dynamic_groups &&
+      members_nlocal == nlocal;
+  if (same_atoms) {
+    if (peratom_flag)
+      for (const int i : members)
+        if (row_set[i]) clear_row(i);
+    return;
+  }
+  const int *mask = atom->mask;
+  members.resize(nlocal);
+  int count = 0;
+  for (int i = 0; i < nlocal; i++) {
+    if (peratom_flag && row_set[i]) clear_row(i);
+    members[count] = i;
+    count += (mask[i] & groupbit) != 0;
+  }
+  members.resize(count);
+  members_nlocal = nlocal;
+}
+
+void FixWallGranHooke::clear_row(int i)
+{
+  for (int m = 0; m < ROW; m++) array_atom[i][m] = 0.0;
+  row_set[i] = 0;
+}
+
+void FixWallGranHooke::store_row(int i, const double *force, const double *dx)
+{
+  double *row = array_atom[i];
+  const double *xi = atom->x[i];
+  row[0] = 1.0;
+  row[1] = force[0];
+  row[2] = force[1];
+  row[3] = force[2];
+  row[4] = xi[0] - dx[0];
+  row[5] = xi[1] - dx[1];
+  row[6] = xi[2] - dx[2];
+  row[7] = atom->radius[i];
+  row_set[i] = 1;
+}
+
+// fix wall/gran's planes (FixWallGran::post_force): the nearer of the two
+// planes, as a signed distance along the axis, one history per atom.
+void FixWallGranHooke::plane_forces()
+{
+  double **x = atom->x, **v = atom->v, **f = atom->f, **omega = atom->omega, **torque = atom->torque;
+  const double *radius = atom->radius, *rmass = atom->rmass;
+  const bool rows = peratom_flag != 0;
+  const bool advance = !update->setupflag;
+  const double still[3] = {0.0, 0.0, 0.0};    // the wall's velocity and spin
+  const int axis = wallstyle;
+  HookeContact::Result out;
+
+  gather_members();
+  for (const int i : members) {
+    double d[3] = {0.0, 0.0, 0.0};
+    const double del1 = x[i][axis] - lo, del2 = hi - x[i][axis];
+    d[axis] = del1 < del2 ? del1 : -del2;
+    const double rsq = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    const double radi = radius[i];
+    double *xi = history + HISTORY * i;
+    if (!(rsq < radi * radi)) {
+      xi[0] = xi[1] = xi[2] = 0.0;
+      continue;
+    }
+    HookeContact::contact_at<true>(coeffs, d, std::sqrt(rsq), radi, radi, 0.0, v[i], still, omega[i], still,
+                                   rmass[i], dt, advance, xi, out);
+    for (int k = 0; k < 3; k++) {
+      f[i][k] += out.force[k];
+      torque[i][k] += out.torque_i[k];
+    }
+    if (rows) store_row(i, out.force, d);
+  }
+}
+
+// fix wall/gran/region's walls (FixWallGranRegion::post_force): every
+// sub-surface of the region within the ball's radius is a contact, each with
+// its own history, matched to the last step's by the sub-surface's index.
+void FixWallGranHooke::region_forces()
+{
+  double **x = atom->x, **v = atom->v, **f = atom->f, **omega = atom->omega, **torque = atom->torque;
+  const double *radius = atom->radius, *rmass = atom->rmass;
+  const bool rows = peratom_flag != 0;
+  const bool advance = !update->setupflag;
+  const double still[3] = {0.0, 0.0, 0.0};
+  HookeContact::Result out;
+
+  gather_members();
+  for (const int i : members) {
+    if (!region->match(x[i][0], x[i][1], x[i][2])) continue;
+    const double radi = radius[i];
+    const int nc = region->surface(x[i][0], x[i][1], x[i][2], radi);
+    if (nc > slots) error->one(FLERR, "{}: more contacts of one ball with region {} than it allows", WHAT, idregion);
+    if (nc == 0) {
+      ncontact[i] = 0;
+      continue;
+    }
+    match_slots(i, nc);
+    for (int ic = 0; ic < nc; ic++) {
+      const Region::Contact &c = region->contact[ic];
+      double *xi = history + HISTORY * (static_cast<long>(i) * slots + slot_of[ic]);
+      const double r = c.r;
+      if (!(r * r < radi * radi)) {
+        xi[0] = xi[1] = xi[2] = 0.0;
+        continue;
+      }
+      const double d[3] = {c.delx, c.dely, c.delz};
+      HookeContact::contact_at<true>(coeffs, d, r, radi, radi, c.radius, v[i], still, omega[i], still,
+                                     rmass[i], dt, advance, xi, out);
+      for (int k = 0; k < 3; k++) {
+        f[i][k] += out.force[k];
+        torque[i][k] += out.torque_i[k];
+      }
+      if (rows) store_row(i, out.force, d);    // (the last contact's, as fix wall/gran/region)
+    }
+  }
+}
+
+// The slot of each of atom i's nc contacts (slot_of), as
+// FixWallGranRegion::update_contacts keeps them: a slot whose sub-surface is
+// no longer touched takes the last slot's place; a newly touched sub-surface
+// gets a new slot with a zero spring.
+void FixWallGranHooke::match_slots(int i, int nc)
+{
+  int *w = walls + static_cast<long>(i) * slots;
+  double *h = history + HISTORY * static_cast<long>(i) * slots;
+  const Region::Contact *contact = region->contact;
+  if (nc == 1) {
+    slot_of[0] = 0;
+    if (ncontact[i] == 0) {
+      ncontact[i] = 1;
+      w[0] = contact[0].iwall;
+      h[0] = h[1] = h[2] = 0.0;
+      return;
+    }
+    if (ncontact[i] == 1 && contact[0].iwall == w[0]) return;
+  }
+  int kept = 0;
+  while (kept < ncontact[i]) {
+    int m = 0;
+    while (m < nc && contact[m].iwall != w[kept]) m++;
+    if (m < nc) {
+      kept++;
+      continue;
+    }
+    const int last = --ncontact[i];
+    for (int k = 0; k < HISTORY; k++) h[HISTORY * kept + k] = h[HISTORY * last + k];
+    w[kept] = w[last];
+  }
+  // (LAMMPS files slot -> contact here and reads it as contact -> slot; the
+  // two agree for up to two contacts, the most a ball meets in these scenes.
+  // Kept as LAMMPS has it, so that the forces are LAMMPS's to the bit.)
+  const int old = ncontact[i];
+  for (int inew = 0; inew < nc; inew++) {
+    int m = 0;
+    while (m < old && w[m] != contact[inew].iwall) m++;
+    if (m < old) {
+      slot_of[m] = inew;
+    } else {
+      const int add = ncontact[i]++;
+      slot_of[add] = inew;
+      for (int k = 0; k < HISTORY; k++) h[HISTORY * add + k] = 0.0;
+      w[add] = contact[inew].iwall;
+    }
+  }
+}
+
+double FixWallGranHooke::memory_usage()
+{
+  const double nmax = atom->nmax;
+  double bytes = nmax * (2 * sizeof(int) + slots * (sizeof(int) + HISTORY * sizeof(double)));
+  if (peratom_flag) bytes += nmax * ROW * sizeof(double);
+  return bytes;
+}
+
+void FixWallGranHooke::grow_arrays(int nmax)
+{
+  memory->grow(ncontact, nmax, "wall/gran/hooke:ncontact");
+  memory->grow(row_set, nmax, "wall/gran/hooke:row_set");
+  memory->grow(walls, static_cast<bigint>(nmax) * slots, "wall/gran/hooke:walls");
+  memory->grow(history, static_cast<bigint>(nmax) * slots * HISTORY, "wall/gran/hooke:history");
+  if (peratom_flag) memory->grow(array_atom, nmax, ROW, "wall/gran/hooke:array_atom");
+}
+
+void FixWallGranHooke::copy_arrays(int i, int j, int)
+{
+  ncontact[j] = ncontact[i];
+  for (int s = 0; s < slots; s++) {
+    walls[static_cast<long>(j) * slots + s] = walls[static_cast<long>(i) * slots + s];
+    for (int k = 0; k < HISTORY; k++)
+      history[HISTORY * (static_cast<long>(j) * slots + s) + k] =
+          history[HISTORY * (static_cast<long>(i) * slots + s) + k];
+  }
+  row_set[j] = row_set[i];
+  if (peratom_flag)
+    for (int m = 0; m < ROW; m++) array_atom[j][m] = array_atom[i][m];
+}
+
+// A new atom touches nothing: planes keep their one slot (zero spring).
+void FixWallGranHooke::set_arrays(int i)
+{
+  ncontact[i] = wallstyle == REGION ? 0 : 1;
+  for (int s = 0; s < slots; s++) {
+    walls[static_cast<long>(i) * slots + s] = 0;
+    for (int k = 0; k < HISTORY; k++) history[HISTORY * (static_cast<long>(i) * slots + s) + k] = 0.0;
+  }
+  row_set[i] = 0;
+  if (peratom_flag)
+    for (int m = 0; m < ROW; m++) array_atom[i][m] = 0.0;
+}
+
+// exchange: count, then per contact its sub-surface and spring; the row
+int FixWallGranHooke::pack_exchange(int i, double *buf)
+{
+  int n = 0;
+  buf[n++] = ubuf(ncontact[i]).d;
+  for (int s = 0; s < ncontact[i]; s++) {
+    buf[n++] = ubuf(walls[static_cast<long>(i) * slots + s]).d;
+    for (int k = 0; k < HISTORY; k++) buf[n++] = history[HISTORY * (static_cast<long>(i) * slots + s) + k];
+  }
+  if (peratom_flag)
+    for (int m = 0; m < ROW; m++) buf[n++] = array_atom[i][m];
+  return n;
+}
+
+int FixWallGranHooke::unpack_exchange(int nlocal, double *buf)
+{
+  int n = 0;
+  set_arrays(nlocal);
+  ncontact[nlocal] = static_cast<int>(ubuf(buf[n++]).i);
+  for (int s = 0; s < ncontact[nlocal]; s++) {
+    walls[static_cast<long>(nlocal) * slots + s] = static_cast<int>(ubuf(buf[n++]).i);
+    for (int k = 0; k < HISTORY; k++) history[HISTORY * (static_cast<long>(nlocal) * slots + s) + k] = buf[n++];
+  }
+  if (peratom_flag) {
+    for (int m = 0; m < ROW; m++) array_atom[nlocal][m] = buf[n++];
+    row_set[nlocal] = array_atom[nlocal][0] != 0.0;
+  }
+  return n;
+}
+
+// restart: the exchange's history part, behind its length (buf[0]) as
+// LAMMPS's per-atom restart data expects
+int FixWallGranHooke::pack_restart(int i, double *buf)
+{
+  int n = 1;
+  buf[n++] = ubuf(ncontact[i]).d;
+  for (int s = 0; s < ncontact[i]; s++) {
+    buf[n++] = ubuf(walls[static_cast<long>(i) * slots + s]).d;
+    for (int k = 0; k < HISTORY; k++) buf[n++] = history[HISTORY * (static_cast<long>(i) * slots + s) + k];
+  }
+  buf[0] = n;
+  return n;
+}
+
+void FixWallGranHooke::unpack_restart(int nlocal, int nth)
+{
+  double **extra = atom->extra;
+  int m = 0;
+  for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
+  m++;
+  set_arrays(nlocal);
+  const int count = static_cast<int>(ubuf(extra[nlocal][m++]).i);
+  if (count < 0 || count > slots)
+    error->one(FLERR, "{}: the restart file's contacts do not fit this wall ({} of at most {})", WHAT,
+               count, slots);
+  ncontact[nlocal] = count;
+  for (int s = 0; s < count; s++) {
+    walls[static_cast<long>(nlocal) * slots + s] = static_cast<int>(ubuf(extra[nlocal][m++]).i);
+    for (int k = 0; k < HISTORY; k++) history[HISTORY * (static_cast<long>(nlocal) * slots + s) + k] = extra[nlocal][m++];
+  }
+}
+
+int FixWallGranHooke::size_restart(int nlocal)
+{
+  return 2 + ncontact[nlocal] * (1 + HISTORY);
+}
+
+int FixWallGranHooke::maxsize_restart()
+{
+  return 2 + slots * (1 + HISTORY);
+}

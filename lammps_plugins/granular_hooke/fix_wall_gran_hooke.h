@@ -1,0 +1,71 @@
+/* fix wall/gran/hooke: fix wall/gran's and fix wall/gran/region's granular
+ * walls for the contact model of pair granular/hooke (hooke_contact.h), one
+ * style for plane and region walls. See doc/fix_wall_gran_hooke.rst. */
+
+#ifndef GRANULAR_AVALANCHES_FIX_WALL_GRAN_HOOKE_H
+#define GRANULAR_AVALANCHES_FIX_WALL_GRAN_HOOKE_H
+
+#include "fix.h"
+
+#include "hooke_contact.h"
+
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class Region;
+
+class FixWallGranHooke : public Fix {
+ public:
+  FixWallGranHooke(class LAMMPS *, int, char **);
+  ~FixWallGranHooke() override;
+  int setmask() override;
+  void init() override;
+  void setup(int) override;
+  void post_force(int) override;
+  void reset_dt() override;
+  double memory_usage() override;
+
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  int pack_restart(int, double *) override;
+  void unpack_restart(int, int) override;
+  int size_restart(int) override;
+  int maxsize_restart() override;
+
+ private:
+  enum WallStyle { XPLANE = 0, YPLANE = 1, ZPLANE = 2, REGION = 3 };
+  HookeContact::Coeffs coeffs;
+  int wallstyle;
+  double lo, hi;           // plane positions (-inf / +inf: no wall on that side)
+  char *idregion;
+  Region *region;
+  int slots;               // contacts kept per atom: 1 for planes, the region's tmax
+  double dt;
+
+  // per-atom: contacts in the history (planes: always 1 slot), their walls
+  // (region sub-surfaces), the springs, and whether the contact row is set
+  int *ncontact;
+  int *walls;              // nmax x slots
+  double *history;         // nmax x slots x 3
+  int *row_set;
+  int *slot_of;            // the region's i-th contact's slot (one atom at a time)
+
+  std::vector<int> members;    // the atoms of the group (gather_members)
+  bool dynamic_groups;
+  int members_nlocal;
+
+  void gather_members();
+  void plane_forces();
+  void region_forces();
+  void match_slots(int i, int nc);
+  void clear_row(int i);
+  void store_row(int i, const double *force, const double *dx);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
