@@ -188,8 +188,6 @@ void PairGranularHooke::grow_contacts(int need)
 template <bool SPECIAL, bool RECORD>
 void PairGranularHooke::compute_pairs()
 {
-  double **x = atom->x, **v = atom->v, **f = atom->f, **omega = atom->omega,
-         **torque = atom->torque;
   const double *radius = atom->radius, *rmass = atom->rmass;
   const int *type = atom->type, *mask = atom->mask;
   const int nlocal = atom->nlocal;
@@ -207,13 +205,18 @@ void PairGranularHooke::compute_pairs()
   double **firsthistory = head->firstvalue;
 
   const int inum = list->inum;
+  if (inum == 0) return;
   const int *ilist = list->ilist, *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
+  // LAMMPS's per-atom vectors are contiguous rows of 3: index them directly
+  // rather than through their row pointers (one load less per array and j)
+  const double *x = atom->x[0], *v = atom->v[0], *omega = atom->omega[0];
+  double *f = atom->f[0], *torque = atom->torque[0];
 
   HookeContact::Result out;
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
-    const double xi = x[i][0], yi = x[i][1], zi = x[i][2], radi = radius[i];
+    const double xi = x[3 * i], yi = x[3 * i + 1], zi = x[3 * i + 2], radi = radius[i];
     const int itype = type[i];
     const int *jlist = firstneigh[i];
     int *touch = firsttouch[i];
@@ -221,12 +224,16 @@ void PairGranularHooke::compute_pairs()
     const int jnum = numneigh[i];
     if (RECORD) grow_contacts(2 * jnum);    // at most every neighbour touches
     int *record = RECORD ? contacts.pairs + 2 * contacts.npairs : nullptr;
+    // i's sums in registers, in the order they were added to f[i] and
+    // torque[i] (no j is i, so nothing else writes them meanwhile)
+    double fi[3] = {f[3 * i], f[3 * i + 1], f[3 * i + 2]};
+    double ti[3] = {torque[3 * i], torque[3 * i + 1], torque[3 * i + 2]};
     for (int jj = 0; jj < jnum; jj++) {
       int j = jlist[jj];
       const double factor = SPECIAL ? special_lj[sbmask(j)] : 1.0;
       if (SPECIAL && factor == 0.0) continue;    // as pair granular: excluded pairs untouched
       j &= NEIGHMASK;
-      const double dx[3] = {xi - x[j][0], yi - x[j][1], zi - x[j][2]};
+      const double dx[3] = {xi - x[3 * j], yi - x[3 * j + 1], zi - x[3 * j + 2]};
       const double rsq = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
       const double radsum = radi + radius[j];
       double *xi_history = allhistory + HISTORY_SIZE * jj;
@@ -248,20 +255,25 @@ void PairGranularHooke::compute_pairs()
       double meff = rmass[i] * rmass[j] / (rmass[i] + rmass[j]);
       if (mask[i] & freeze_group_bit) meff = rmass[j];
       if (mask[j] & freeze_group_bit) meff = rmass[i];
-      HookeContact::contact(coeffs[itype][type[j]], dx, rsq, radi, radius[j], v[i], v[j], omega[i],
-                            omega[j], meff, dt, advance, xi_history, out);
+      HookeContact::contact(coeffs[itype][type[j]], dx, rsq, radi, radius[j], v + 3 * i, v + 3 * j,
+                            omega + 3 * i, omega + 3 * j, meff, dt, advance, xi_history, out);
+      const bool to_j = newton_pair || j < nlocal;
       for (int k = 0; k < 3; k++) {
         const double fk = factor * out.force[k];
-        f[i][k] += fk;
-        torque[i][k] += factor * out.torque_i[k];
-        if (newton_pair || j < nlocal) {
-          f[j][k] -= fk;
-          torque[j][k] += factor * out.torque_j[k];
+        fi[k] += fk;
+        ti[k] += factor * out.torque_i[k];
+        if (to_j) {
+          f[3 * j + k] -= fk;
+          torque[3 * j + k] += factor * out.torque_j[k];
         }
       }
       if (evflag)
         ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, factor * out.force[0],
                      factor * out.force[1], factor * out.force[2], dx[0], dx[1], dx[2]);
+    }
+    for (int k = 0; k < 3; k++) {
+      f[3 * i + k] = fi[k];
+      torque[3 * i + k] = ti[k];
     }
     if (RECORD) contacts.npairs = static_cast<int>(record - contacts.pairs) / 2;
   }
