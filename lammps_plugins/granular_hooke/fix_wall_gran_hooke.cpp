@@ -106,6 +106,7 @@ FixWallGranHooke::~FixWallGranHooke()
   memory->destroy(history);
   memory->destroy(row_set);
   memory->destroy(array_atom);
+  memory->destroy(touched.atoms);
 }
 
 int FixWallGranHooke::setmask()
@@ -150,6 +151,14 @@ void FixWallGranHooke::reset_dt()
 // walls and few atoms touching each).
 void FixWallGranHooke::post_force(int)
 {
+  const int nlocal = atom->nlocal;
+  if (touched.capacity < nlocal) {
+    touched.capacity = nlocal + nlocal / 2 + 64;
+    memory->grow(touched.atoms, touched.capacity, "wall/gran/hooke:touched");
+  }
+  touched.count = 0;
+  touched.step = update->ntimestep;
+  touched.nlocal = nlocal;
   if (wallstyle == REGION)
     region_forces();
   else
@@ -192,6 +201,7 @@ void FixWallGranHooke::clear_row(int i)
 
 void FixWallGranHooke::store_row(int i, const double *force, const double *dx)
 {
+  if (!row_set[i]) touched.atoms[touched.count++] = i;    // (a second region contact: once)
   double *row = array_atom[i];
   const double *xi = atom->x[i];
   row[0] = 1.0;
@@ -329,6 +339,15 @@ void FixWallGranHooke::match_slots(int i, int nc)
       w[add] = contact[inew].iwall;
     }
   }
+}
+
+// "contact_atoms": the atoms in contact on the last force call
+// (common/wall_contact_atoms.h), kept only with contacts, as the rows are.
+void *FixWallGranHooke::extract(const char *name, int &dim)
+{
+  dim = 0;
+  if (strcmp(name, "contact_atoms") == 0 && peratom_flag) return &touched;
+  return nullptr;
 }
 
 double FixWallGranHooke::memory_usage()

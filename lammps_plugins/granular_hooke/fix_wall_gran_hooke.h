@@ -8,6 +8,7 @@
 #include "fix.h"
 
 #include "hooke_contact.h"
+#include "wall_contact_atoms.h"
 
 #include <vector>
 
@@ -25,6 +26,7 @@ class FixWallGranHooke : public Fix {
   void post_force(int) override;
   void reset_dt() override;
   double memory_usage() override;
+  void *extract(const char *, int &) override;
 
   void grow_arrays(int) override;
   void copy_arrays(int, int, int) override;
@@ -55,6 +57,7 @@ class FixWallGranHooke : public Fix {
   int *slot_of;            // the region's i-th contact's slot (one atom at a time)
 
   std::vector<int> members;    // the atoms of the group (gather_members)
+  WallContactAtoms touched;    // this step's atoms in contact (extract "contact_atoms")
   bool dynamic_groups;
   int members_nlocal;
 

@@ -17,6 +17,7 @@
 
 #include "pair.h"
 #include "pair_contact_list.h"
+#include "wall_contact_atoms.h"
 #include "plugin_args.h"
 
 #include <cmath>
@@ -181,6 +182,20 @@ void FixRotationRetard::init()
                  "the 'contacts' keyword to it", wid);
     walls.push_back(wall);
   }
+  wall_lists.clear();
+  for (Fix *wall : walls) {
+    int dim = 0;
+    auto *listed = strcmp(wall->style, "wall/gran/hooke") == 0
+        ? static_cast<WallContactAtoms *>(wall->extract("contact_atoms", dim)) : nullptr;
+    if (!listed || listed->layout != WallContactAtoms::LAYOUT) {
+      wall_lists.clear();
+      break;
+    }
+    wall_lists.push_back(listed);
+  }
+  if (!wall_lists.empty() && comm->me == 0)
+    utils::logmesg(lmp, "fix rotation/retard: wall contacts from the wall fixes' lists of their atoms "
+                   "in contact\n");
   // the pair style's contact list first (auto or list), then its touch flags.
   // (The pair style's init, which comes before this one, forgets who wanted
   // the list: a fix that is gone, or a pair style deleted since, leaves no

@@ -48,6 +48,9 @@ class FixRotationRetard : public FixPerAtomStore {
   bool speeds_used;                           // either set does
   std::vector<std::string> wall_ids;
   std::vector<Fix *> walls;
+  // each wall's list of its atoms in contact, where every wall keeps one
+  // (fix wall/gran/hooke); empty otherwise
+  std::vector<struct WallContactAtoms *> wall_lists;
   class NeighList *list;    // the sweep's own copy of the pair list (pair_contacts sweep)
 
   // Where the pair contacts come from: the pair style's list of the pairs in
@@ -80,6 +83,8 @@ class FixRotationRetard : public FixPerAtomStore {
   void parse_set(const char *name, int &iarg, int narg, char **arg, RetardLaw::Params &p);
   void start_sums_with_walls();
   template <bool SPEEDS, bool FIRST, bool LAST> void add_wall(class Fix *wall);
+  void add_wall_speeds(int i, const double *row);
+  void start_sums_from_wall_lists();
   void accumulate_pair_contacts();
   void accumulate_listed(const struct PairContactList &pairs);
   void add_pair_speeds(int i, int j, double dx, double dy, double dz, double rsq, bool to_j,

@@ -13,6 +13,7 @@
 #include "update.h"
 
 #include "pair_contact_list.h"
+#include "wall_contact_atoms.h"
 
 #include "contact_kinematics.h"
 
@@ -212,7 +213,12 @@ void FixRotationRetard::start_sums_with_walls()
 {
   const int nlocal = atom->nlocal;
   const int nwalls = static_cast<int>(walls.size());
-  if (nwalls == 0) {
+  bool listed = nwalls > 0 && wall_lists.size() == walls.size();
+  for (size_t w = 0; listed && w < wall_lists.size(); w++)
+    listed = wall_lists[w]->current(update->ntimestep, nlocal);
+  if (listed) {
+    start_sums_from_wall_lists();
+  } else if (nwalls == 0) {
     for (int i = 0; i < nlocal; i++) {
       contact_count[i] = 0;
       speed_sums[i][VREL] = speed_sums[i][VSHEAR] = 0.0;
@@ -220,7 +226,7 @@ void FixRotationRetard::start_sums_with_walls()
       reads_speeds[i] = bb_reads_speeds;
     }
   }
-  for (int w = 0; w < nwalls; w++) {
+  for (int w = 0; w < nwalls && !listed; w++) {
     const bool first = w == 0, last = w == nwalls - 1;
     if (bw_reads_speeds) {
       if (first && last) add_wall<true, true, true>(walls[w]);
@@ -249,8 +255,6 @@ void FixRotationRetard::start_sums_with_walls()
 template <bool SPEEDS, bool FIRST, bool LAST>
 void FixRotationRetard::add_wall(Fix *wall)
 {
-  double **x = atom->x, **v = atom->v, **omega = atom->omega;
-  const double *radius = atom->radius;
   const int nlocal = atom->nlocal;
   double *const *contact = wall->array_atom;
   int *count = contact_count;
@@ -267,20 +271,8 @@ void FixRotationRetard::add_wall(Fix *wall)
     const int c = (FIRST ? 0 : count[i]) + touches;
     count[i] = c;
     if (SPEEDS) {
-      double *s = speed_sums[i];
-      if (FIRST) s[VREL] = s[VSHEAR] = 0.0;
-      if (touches) {
-        double n[3] = {x[i][0] - contact[i][4], x[i][1] - contact[i][5], x[i][2] - contact[i][6]};
-        const double d = sqrt(Contact::dot(n, n));
-        const double dinv = d > 0.0 ? 1.0 / d : 0.0;
-        for (double &component : n) component *= dinv;
-        const double w_sum[3] = {radius[i] * omega[i][0], radius[i] * omega[i][1],
-                                 radius[i] * omega[i][2]};
-        double slip[3];
-        Contact::slip(v[i], w_sum, n, slip);
-        s[VREL] += sqrt(Contact::dot(v[i], v[i]));
-        s[VSHEAR] += sqrt(Contact::dot(slip, slip));
-      }
+      if (FIRST) speed_sums[i][VREL] = speed_sums[i][VSHEAR] = 0.0;
+      if (touches) add_wall_speeds(i, contact[i]);
     } else if (FIRST) {
       speed_sums[i][VREL] = speed_sums[i][VSHEAR] = 0.0;
     }
@@ -288,6 +280,51 @@ void FixRotationRetard::add_wall(Fix *wall)
       wall_count[i] = c;
       reads_speeds[i] = c > 0 ? bw_reads_speeds : bb_reads_speeds;
     }
+  }
+}
+
+// A wall contact's two speeds (row: the wall's contact row of atom i, the
+// contact point in columns 5-7): the atom's speed and the slip speed at the
+// contact point, the wall at rest.
+__attribute__((always_inline)) inline void FixRotationRetard::add_wall_speeds(int i, const double *row)
+{
+  double **x = atom->x, **v = atom->v, **omega = atom->omega;
+  const double *radius = atom->radius;
+  double n[3] = {x[i][0] - row[4], x[i][1] - row[5], x[i][2] - row[6]};
+  const double d = sqrt(Contact::dot(n, n));
+  const double dinv = d > 0.0 ? 1.0 / d : 0.0;
+  for (double &component : n) component *= dinv;
+  const double w_sum[3] = {radius[i] * omega[i][0], radius[i] * omega[i][1], radius[i] * omega[i][2]};
+  double slip[3];
+  Contact::slip(v[i], w_sum, n, slip);
+  double *s = speed_sums[i];
+  s[VREL] += sqrt(Contact::dot(v[i], v[i]));
+  s[VSHEAR] += sqrt(Contact::dot(slip, slip));
+}
+
+// Walls that list their atoms in contact (fix wall/gran/hooke): one pass
+// starts the sums, each wall adds its listed atoms, one pass sets the wall
+// counts and speed flags; the same sums as add_wall's passes, wall by wall.
+void FixRotationRetard::start_sums_from_wall_lists()
+{
+  const int nlocal = atom->nlocal;
+  for (int i = 0; i < nlocal; i++) {
+    contact_count[i] = 0;
+    speed_sums[i][VREL] = speed_sums[i][VSHEAR] = 0.0;
+  }
+  for (size_t w = 0; w < walls.size(); w++) {
+    const WallContactAtoms &listed = *wall_lists[w];
+    double *const *contact = walls[w]->array_atom;
+    for (int k = 0; k < listed.count; k++) {
+      const int i = listed.atoms[k];
+      contact_count[i]++;
+      if (bw_reads_speeds) add_wall_speeds(i, contact[i]);
+    }
+  }
+  for (int i = 0; i < nlocal; i++) {
+    const int c = contact_count[i];
+    wall_count[i] = c;
+    reads_speeds[i] = c > 0 ? bw_reads_speeds : bb_reads_speeds;
   }
 }
 

@@ -56,6 +56,23 @@ def test_restart_files_keep_the_histories_as_the_stock_walls_keep_theirs(out):
     assert moved > 1e-4
 
 
+@pytest.mark.parametrize("nprocs", [1, 2])
+def test_the_retarder_reads_the_walls_lists_to_the_same_sums(out, nprocs):
+    # the flow's ball-wall set reads the speeds, so the lists carry them too
+    runs = {}
+    for base in ("wall/gran", "wall/gran/hooke"):
+        run = out / base.replace("/", "_")
+        proc = run_deck("tests/decks/retard_flow.in", run,
+                        {"base": base, "settle": 3000, "steps": 500}, nprocs)
+        runs[base] = read_last(run / "final.dump").columns
+        listed = "wall contacts from the wall fixes' lists" in proc.output
+        assert listed == (base == "wall/gran/hooke")
+    for column in runs["wall/gran"]:
+        np.testing.assert_array_equal(runs["wall/gran/hooke"][column], runs["wall/gran"][column],
+                                      err_msg=column)
+    assert runs["wall/gran"]["f_retard[2]"].max() > 0    # some ball touches the base
+
+
 SCENES = {"chute": ({"dam": 1}, ("forces.txt", "dump.flow", "dump.deposit")),
           "psm": ({}, ("forces.txt", "dump.flow")),
           "channel": ({}, ("forces.txt", "dump.flow"))}
