@@ -27,3 +27,23 @@ def refused(out):
         return err.value.returncode, err.value.output
 
     return run
+
+
+# The study-001 scenes at tiny and the outputs an exact change must keep to
+# the byte: (deck variables, output files).
+STUDY_001_OUTPUTS = {"chute": ({"dam": 1}, ("forces.txt", "dump.flow", "dump.deposit")),
+                     "psm": ({}, ("forces.txt", "dump.flow")),
+                     "channel": ({}, ("forces.txt", "dump.flow"))}
+
+
+@pytest.fixture
+def scene_outputs(out):
+    """Run a study-001 scene at tiny with extra variables; its outputs' bytes by file name."""
+    from workflows.deck_runner import run_deck
+
+    def run(scene, label, variables):
+        extra, names = STUDY_001_OUTPUTS[scene]
+        run_deck(f"decks/{scene}.in", out / label, {"preset": "tiny", **extra, **variables})
+        return {name: (out / label / name).read_bytes() for name in names}
+
+    return run

@@ -73,20 +73,11 @@ def test_the_retarder_reads_the_walls_lists_to_the_same_sums(out, nprocs):
     assert runs["wall/gran"]["f_retard[2]"].max() > 0    # some ball touches the base
 
 
-SCENES = {"chute": ({"dam": 1}, ("forces.txt", "dump.flow", "dump.deposit")),
-          "psm": ({}, ("forces.txt", "dump.flow")),
-          "channel": ({}, ("forces.txt", "dump.flow"))}
-
-
-@pytest.mark.parametrize("scene", sorted(SCENES))
-def test_study_001_scenes_keep_their_numbers_bit_for_bit(out, scene):
-    variables, names = SCENES[scene]
-    files = {}
-    for walls in ("hooke", "stock"):
-        run_deck(f"decks/{scene}.in", out / walls, {"preset": "tiny", "wall_fix": walls, **variables})
-        files[walls] = {name: (out / walls / name).read_bytes() for name in names}
-    assert len(files["hooke"]["dump.flow"]) > 1000
-    assert files["hooke"] == files["stock"]
+@pytest.mark.parametrize("scene", ["channel", "chute", "psm"])
+def test_study_001_scenes_keep_their_numbers_bit_for_bit(scene_outputs, scene):
+    ours, stock = (scene_outputs(scene, walls, {"wall_fix": walls}) for walls in ("hooke", "stock"))
+    assert len(ours["dump.flow"]) > 1000
+    assert ours == stock
 
 
 MODEL = "granular hooke 1e5 0.5 damping coeff_restitution tangential linear_history 2.8e4 1.0 0.5"

@@ -43,21 +43,11 @@ def test_walls_on_reach_groups_give_the_walls_on_all_bit_for_bit(out, nprocs):
     assert counts.sum(axis=1).max() < 0.8 * NATOMS * counts.shape[1]
 
 
-SCENES = {"chute": ({"dam": 1}, ("forces.txt", "dump.flow", "dump.deposit")),
-          "psm": ({}, ("forces.txt", "dump.flow")),
-          "channel": ({}, ("forces.txt", "dump.flow"))}
-
-
-@pytest.mark.parametrize("scene", sorted(SCENES))
-def test_study_001_scenes_keep_their_numbers_bit_for_bit(out, scene):
-    variables, names = SCENES[scene]
-    files = {}
-    for reach in (1, 0):
-        run_deck(f"decks/{scene}.in", out / str(reach), {"preset": "tiny", "wall_reach": reach,
-                                                         **variables})
-        files[reach] = {name: (out / str(reach) / name).read_bytes() for name in names}
-    assert len(files[1]["dump.flow"]) > 1000
-    assert files[1] == files[0]
+@pytest.mark.parametrize("scene", ["channel", "chute", "psm"])
+def test_study_001_scenes_keep_their_numbers_bit_for_bit(scene_outputs, scene):
+    reached, everyone = (scene_outputs(scene, str(reach), {"wall_reach": reach}) for reach in (1, 0))
+    assert len(reached["dump.flow"]) > 1000
+    assert reached == everyone
 
 
 BB = "near_base zplane 0 NULL"
