@@ -59,6 +59,7 @@ $(BUILD)/wallreachplugin.so: $(WALL_REACH_SRC) wall_reach/*.h $(COMMON_H) $(BUIL
 	$(CXX) $(CXXFLAGS) -O3 -shared -o $@.tmp $(WALL_REACH_SRC) && mv $@.tmp $@
 
 GRANULAR_HOOKE_SRC := granular_hooke/pair_granular_hooke.cpp granular_hooke/fix_wall_gran_hooke.cpp \
+                      granular_hooke/fix_wall_gran_hooke_atoms.cpp \
                       granular_hooke/granular_hooke_plugin.cpp
 # (no -march=native or -ffast-math: the contact must round as pair granular's does)
 $(BUILD)/granularhookeplugin.so: $(GRANULAR_HOOKE_SRC) granular_hooke/*.h $(COMMON_H) $(BUILD)/lammps_version.h

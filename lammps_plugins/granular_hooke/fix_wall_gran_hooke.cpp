@@ -20,9 +20,6 @@ using namespace FixConst;
 
 namespace {
 constexpr double BIG = 1.0e20;    // fix wall/gran's position of a NULL plane
-constexpr int HISTORY = 3;        // the tangential spring xi
-constexpr int ROW = 8;            // the contact row: flag, force (3), contact point (3), radius
-const char WHAT[] = "Fix wall/gran/hooke";
 }    // namespace
 
 // fix ID group wall/gran/hooke granular hooke kn e damping D tangential linear_history kt xt mu
@@ -234,7 +231,7 @@ void FixWallGranHooke::plane_forces()
     d[axis] = del1 < del2 ? del1 : -del2;
     const double rsq = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
     const double radi = radius[i];
-    double *xi = history + HISTORY * i;
+    double *xi = history_of(i);    // (planes: one slot)
     if (!(rsq < radi * radi)) {
       xi[0] = xi[1] = xi[2] = 0.0;
       continue;
@@ -274,7 +271,7 @@ void FixWallGranHooke::region_forces()
     match_slots(i, nc);
     for (int ic = 0; ic < nc; ic++) {
       const Region::Contact &c = region->contact[ic];
-      double *xi = history + HISTORY * (static_cast<long>(i) * slots + slot_of[ic]);
+      double *xi = history_of(i) + HISTORY * slot_of[ic];
       const double r = c.r;
       if (!(r * r < radi * radi)) {
         xi[0] = xi[1] = xi[2] = 0.0;
@@ -298,8 +295,8 @@ void FixWallGranHooke::region_forces()
 // gets a new slot with a zero spring.
 void FixWallGranHooke::match_slots(int i, int nc)
 {
-  int *w = walls + static_cast<long>(i) * slots;
-  double *h = history + HISTORY * static_cast<long>(i) * slots;
+  int *w = walls_of(i);
+  double *h = history_of(i);
   const Region::Contact *contact = region->contact;
   if (nc == 1) {
     slot_of[0] = 0;
@@ -348,120 +345,4 @@ void *FixWallGranHooke::extract(const char *name, int &dim)
   dim = 0;
   if (strcmp(name, "contact_atoms") == 0 && peratom_flag) return &touched;
   return nullptr;
-}
-
-double FixWallGranHooke::memory_usage()
-{
-  const double nmax = atom->nmax;
-  double bytes = nmax * (2 * sizeof(int) + slots * (sizeof(int) + HISTORY * sizeof(double)));
-  if (peratom_flag) bytes += nmax * ROW * sizeof(double);
-  return bytes;
-}
-
-void FixWallGranHooke::grow_arrays(int nmax)
-{
-  memory->grow(ncontact, nmax, "wall/gran/hooke:ncontact");
-  memory->grow(row_set, nmax, "wall/gran/hooke:row_set");
-  memory->grow(walls, static_cast<bigint>(nmax) * slots, "wall/gran/hooke:walls");
-  memory->grow(history, static_cast<bigint>(nmax) * slots * HISTORY, "wall/gran/hooke:history");
-  if (peratom_flag) memory->grow(array_atom, nmax, ROW, "wall/gran/hooke:array_atom");
-}
-
-void FixWallGranHooke::copy_arrays(int i, int j, int)
-{
-  ncontact[j] = ncontact[i];
-  for (int s = 0; s < slots; s++) {
-    walls[static_cast<long>(j) * slots + s] = walls[static_cast<long>(i) * slots + s];
-    for (int k = 0; k < HISTORY; k++)
-      history[HISTORY * (static_cast<long>(j) * slots + s) + k] =
-          history[HISTORY * (static_cast<long>(i) * slots + s) + k];
-  }
-  row_set[j] = row_set[i];
-  if (peratom_flag)
-    for (int m = 0; m < ROW; m++) array_atom[j][m] = array_atom[i][m];
-}
-
-// A new atom touches nothing: planes keep their one slot (zero spring).
-void FixWallGranHooke::set_arrays(int i)
-{
-  ncontact[i] = wallstyle == REGION ? 0 : 1;
-  for (int s = 0; s < slots; s++) {
-    walls[static_cast<long>(i) * slots + s] = 0;
-    for (int k = 0; k < HISTORY; k++) history[HISTORY * (static_cast<long>(i) * slots + s) + k] = 0.0;
-  }
-  row_set[i] = 0;
-  if (peratom_flag)
-    for (int m = 0; m < ROW; m++) array_atom[i][m] = 0.0;
-}
-
-// exchange: count, then per contact its sub-surface and spring; the row
-int FixWallGranHooke::pack_exchange(int i, double *buf)
-{
-  int n = 0;
-  buf[n++] = ubuf(ncontact[i]).d;
-  for (int s = 0; s < ncontact[i]; s++) {
-    buf[n++] = ubuf(walls[static_cast<long>(i) * slots + s]).d;
-    for (int k = 0; k < HISTORY; k++) buf[n++] = history[HISTORY * (static_cast<long>(i) * slots + s) + k];
-  }
-  if (peratom_flag)
-    for (int m = 0; m < ROW; m++) buf[n++] = array_atom[i][m];
-  return n;
-}
-
-int FixWallGranHooke::unpack_exchange(int nlocal, double *buf)
-{
-  int n = 0;
-  set_arrays(nlocal);
-  ncontact[nlocal] = static_cast<int>(ubuf(buf[n++]).i);
-  for (int s = 0; s < ncontact[nlocal]; s++) {
-    walls[static_cast<long>(nlocal) * slots + s] = static_cast<int>(ubuf(buf[n++]).i);
-    for (int k = 0; k < HISTORY; k++) history[HISTORY * (static_cast<long>(nlocal) * slots + s) + k] = buf[n++];
-  }
-  if (peratom_flag) {
-    for (int m = 0; m < ROW; m++) array_atom[nlocal][m] = buf[n++];
-    row_set[nlocal] = array_atom[nlocal][0] != 0.0;
-  }
-  return n;
-}
-
-// restart: the exchange's history part, behind its length (buf[0]) as
-// LAMMPS's per-atom restart data expects
-int FixWallGranHooke::pack_restart(int i, double *buf)
-{
-  int n = 1;
-  buf[n++] = ubuf(ncontact[i]).d;
-  for (int s = 0; s < ncontact[i]; s++) {
-    buf[n++] = ubuf(walls[static_cast<long>(i) * slots + s]).d;
-    for (int k = 0; k < HISTORY; k++) buf[n++] = history[HISTORY * (static_cast<long>(i) * slots + s) + k];
-  }
-  buf[0] = n;
-  return n;
-}
-
-void FixWallGranHooke::unpack_restart(int nlocal, int nth)
-{
-  double **extra = atom->extra;
-  int m = 0;
-  for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
-  m++;
-  set_arrays(nlocal);
-  const int count = static_cast<int>(ubuf(extra[nlocal][m++]).i);
-  if (count < 0 || count > slots)
-    error->one(FLERR, "{}: the restart file's contacts do not fit this wall ({} of at most {})", WHAT,
-               count, slots);
-  ncontact[nlocal] = count;
-  for (int s = 0; s < count; s++) {
-    walls[static_cast<long>(nlocal) * slots + s] = static_cast<int>(ubuf(extra[nlocal][m++]).i);
-    for (int k = 0; k < HISTORY; k++) history[HISTORY * (static_cast<long>(nlocal) * slots + s) + k] = extra[nlocal][m++];
-  }
-}
-
-int FixWallGranHooke::size_restart(int nlocal)
-{
-  return 2 + ncontact[nlocal] * (1 + HISTORY);
-}
-
-int FixWallGranHooke::maxsize_restart()
-{
-  return 2 + slots * (1 + HISTORY);
 }

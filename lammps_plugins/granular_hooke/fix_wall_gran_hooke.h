@@ -18,6 +18,10 @@ class Region;
 
 class FixWallGranHooke : public Fix {
  public:
+  static constexpr const char *WHAT = "Fix wall/gran/hooke";
+  static constexpr int HISTORY = 3;    // the tangential spring xi
+  static constexpr int ROW = 8;        // the contact row: flag, force (3), contact point (3), radius
+
   FixWallGranHooke(class LAMMPS *, int, char **);
   ~FixWallGranHooke() override;
   int setmask() override;
@@ -61,6 +65,10 @@ class FixWallGranHooke : public Fix {
   bool dynamic_groups;
   int members_nlocal;
 
+  int *walls_of(int i) const { return walls + static_cast<bigint>(i) * slots; }
+  double *history_of(int i) const { return history + static_cast<bigint>(i) * slots * HISTORY; }
+  int pack_contacts(int i, double *buf) const;
+  int unpack_contacts(int i, const double *buf);
   void gather_members();
   void plane_forces();
   void region_forces();
