@@ -7,9 +7,10 @@ timed: CS5's rows (only the ball-wall set reads speeds) and a worst case in
 which both sets read the relative and shear speeds, each with the pair
 contacts read from the pair style's touch flags (pair_contacts touch, the
 default) and swept by the fix itself (pair_contacts sweep); then both sets on
-the plugin pair granular/hooke, the decks' pair style, with the contacts
-from its list of the pairs in contact (pair_contacts list), against a
-baseline of that pair style without the fix.
+the plugin pair granular/hooke and wall fix wall/gran/hooke, the decks'
+styles, with the contacts from their lists of the pairs and of the atoms
+in contact (pair_contacts list), against a baseline of those styles
+without the fix.
 
     python bench/bench_rotation_retard.py [--steps N] [--repeats R] [--np P]
 """

@@ -17,7 +17,7 @@
 namespace LAMMPS_NS {
 
 struct PairContactList {
-  static constexpr int LAYOUT = 1;    // bumped whenever a field changes
+  static constexpr int LAYOUT = 2;    // bumped whenever a field changes
   int layout = LAYOUT;
   bool wanted = false;       // set by a reader; the pair style fills the list only then
   bigint step = -1;          // update->ntimestep of the force call that filled it
@@ -26,6 +26,15 @@ struct PairContactList {
   int npairs = 0;            // pairs[2k] = i (owned), pairs[2k + 1] = j (owned or ghost),
   int *pairs = nullptr;      // in the pair loop's order: i's contacts are consecutive
   int capacity = 0;          // ints allocated (the pair style owns the array)
+  // first_counts[i]: the listed pairs whose first atom is owned atom i,
+  // written once per i by the pair loop, where the count sits in a
+  // register. (A reader that counted them from the list itself had a
+  // store-to-load chain on i's count and a branch where i's run ends: the
+  // retarder's costliest part in bench_rotation_retard. The second atoms'
+  // counts are adds to scattered atoms, cheaper in the reader's own pass
+  // than among the contact law's registers.)
+  int *first_counts = nullptr;
+  int first_counts_capacity = 0;
 
   bool current(bigint now, int nlocal_now, int nghost_now) const
   {

@@ -30,9 +30,6 @@ using namespace FixConst;
 namespace {
 constexpr int FORWARD_SIZE = 7;    // v, omega and speed flag of ghosts
 constexpr int REVERSE_SIZE = 3;    // count, sum |v_rel|, sum |v_shear|
-// sphere moment of inertia factor; 2-D discs are treated as spheres too,
-// as LAMMPS atom_style sphere does unless told "disc"
-constexpr double INERTIA_SPHERE = 0.4;
 const char *const KEYS[5] = {"zeta", "kv", "lambda", "vstart", "vstop"};
 }    // namespace
 
@@ -271,76 +268,6 @@ void FixRotationRetard::setup(int)
 void FixRotationRetard::end_of_step()
 {
   evaluate(true);
-}
-
-void FixRotationRetard::evaluate(bool apply)
-{
-  const int nlocal = atom->nlocal;
-  const int nall = nlocal + atom->nghost;
-  if (nall > nmax_sums) {
-    nmax_sums = atom->nmax > nall ? atom->nmax : nall;
-    memory->destroy(contact_count);
-    memory->destroy(speed_sums);
-    memory->destroy(reads_speeds);
-    memory->destroy(wall_count);
-    memory->create(contact_count, nmax_sums, "rotation/retard:contact_count");
-    memory->create(wall_count, nmax_sums, "rotation/retard:wall_count");
-    memory->create(speed_sums, nmax_sums, NSPEEDS, "rotation/retard:speed_sums");
-    memory->create(reads_speeds, nmax_sums, "rotation/retard:reads_speeds");
-  }
-  start_sums_with_walls();
-  // ghosts carry start-of-step velocities and no speed flags; refresh them so
-  // a pair split across ranks sees the same v and omega as a pair inside one
-  if (speeds_used) comm->forward_comm(this);
-  accumulate_pair_contacts();
-  if (force->newton_pair) comm->reverse_comm(this);
-
-  double **omega = atom->omega;
-  double *radius = atom->radius, *rmass = atom->rmass;
-  const int *mask = atom->mask;
-  local_rolling = local_contacts = local_group = 0.0;
-  if (apply) local_removed = 0.0;
-
-  for (int i = 0; i < nlocal; i++) {
-    const int c_wall = wall_count[i];
-    store[i][WALL_CONTACTS] = c_wall;    // for every owned atom, in the group or not
-    if (!(mask[i] & groupbit)) continue;
-    local_group += 1.0;
-    const int c = contact_count[i];
-    store[i][CONTACTS] = c;
-    local_contacts += c;
-    if (c == 0) {    // free flight: spin and state are left alone
-      store[i][COEFF_K] = 1.0;
-      store[i][LAMBDA] = RetardLaw::INF;
-      local_rolling += store[i][STATE];
-      continue;
-    }
-    const RetardLaw::StepTable &set = c_wall > 0 ? table_bw : table_bb;
-    const double k = set.k(c);
-    const double lambda = set.lambda(speed_sums[i][VSHEAR] / c);
-    store[i][COEFF_K] = k;
-    store[i][LAMBDA] = lambda;
-    if (!apply) {
-      local_rolling += store[i][STATE];
-      continue;
-    }
-
-    const bool rolling = RetardLaw::next_rolling_state(store[i][STATE] > 0.5, speed_sums[i][VREL] / c,
-                                                       set.parameters());
-    store[i][STATE] = rolling ? 1.0 : 0.0;
-    const double factor = rolling ? set.factor(c, lambda) : 0.0;
-    if (factor != 1.0) {
-      const double w2 = omega[i][0] * omega[i][0] + omega[i][1] * omega[i][1] +
-          omega[i][2] * omega[i][2];
-      const double inertia = INERTIA_SPHERE * rmass[i] * radius[i] * radius[i];
-      local_removed += 0.5 * inertia * w2 * (1.0 - factor * factor);
-      omega[i][0] *= factor;
-      omega[i][1] *= factor;
-      omega[i][2] *= factor;
-    }
-    local_rolling += store[i][STATE];
-  }
-  vector_reduced = false;
 }
 
 // [1] rolling count, [2] mean contacts per group atom, [3] rotational KE removed last step

@@ -2,8 +2,9 @@
  * It gathers each particle's contacts (pair neighbours in overlap plus the
  * contacts reported by the named wall/gran fixes), chooses the ball-ball or
  * ball-wall parameter set, and applies the law to omega at end of step.
- * fix_rotation_retard.cpp parses and applies the law; the contact sums and
- * their communication are in fix_rotation_retard_sums.cpp.
+ * fix_rotation_retard.cpp parses and sets up; fix_rotation_retard_law.cpp
+ * drives each step and applies the law; the contact sums and their
+ * communication are in fix_rotation_retard_sums.cpp.
  * See doc/fix_rotation_retard.rst. */
 
 #ifndef GRANULAR_AVALANCHES_FIX_ROTATION_RETARD_H
@@ -92,6 +93,7 @@ class FixRotationRetard : public FixPerAtomStore {
   template <bool FROM_TOUCH> void accumulate_pairs(class NeighList *pairs, int **touch_flags);
   void build_tables();
   void evaluate(bool apply);
+  template <bool APPLY> void apply_law();
 };
 
 }    // namespace LAMMPS_NS

@@ -147,53 +147,55 @@ void FixRotationRetard::accumulate_pairs(NeighList *pairs, int **touch_flags)
 
 // The same sums from the pair style's list of the pairs in contact: the
 // pairs of the touch-flag pass, in its order (the pair loop's), so the sums
-// are added in the same order and agree to the last bit; but only the pairs
-// in contact are visited, with no per-atom list pointers to chase.
+// are added in the same order and agree to the last bit. The first atoms'
+// counts come counted (PairContactList::first_counts); the speeds pass reads
+// the list only where a set reads speeds, and only the pairs with an atom
+// that reads them take more than two loads.
 void FixRotationRetard::accumulate_listed(const PairContactList &pairs)
 {
   double **x = atom->x;
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
   int *count = contact_count;
-  const int *reads = reads_speeds;
   const int *pair = pairs.pairs;
   const int npairs = pairs.npairs;
-
+  const int *first_count = pairs.first_counts;
+  for (int i = 0; i < nlocal; i++) count[i] += first_count[i];
+  // second atoms: with newton off a ghost's pairs are counted on its owner's rank too
   if (!speeds_used) {
-    for (int k = 0; k < npairs; k++) {
-      const int i = pair[2 * k], j = pair[2 * k + 1];
-      count[i]++;
-      if (newton_pair || j < nlocal) count[j]++;
+    if (newton_pair) {
+      for (int k = 0; k < npairs; k++) count[pair[2 * k + 1]]++;
+    } else {
+      for (int k = 0; k < npairs; k++) count[pair[2 * k + 1]] += pair[2 * k + 1] < nlocal;
     }
     return;
   }
-  // i's own speed terms are summed apart and added when its run of pairs
-  // ends, as the touch-flag pass adds them after i's neighbours
+
+  // The speeds in the same pass: i's own terms are summed apart and added
+  // before any later pair adds to the sums (where i's run of pairs ends, or
+  // at the next pair whose speeds are read), as the touch-flag pass adds
+  // them after i's neighbours.
+  const int *reads = reads_speeds;
   int i_run = -1;
   double vrel_i = 0.0, vshear_i = 0.0;
-  bool i_has_speeds = false;
   for (int k = 0; k < npairs; k++) {
     const int i = pair[2 * k], j = pair[2 * k + 1];
+    const bool to_j = newton_pair || j < nlocal;
+    count[j] += to_j;
+    if (!(reads[i] | reads[j])) continue;
     if (i != i_run) {
-      if (i_has_speeds) {
+      if (i_run >= 0) {
         speed_sums[i_run][VREL] += vrel_i;
         speed_sums[i_run][VSHEAR] += vshear_i;
       }
       i_run = i;
       vrel_i = vshear_i = 0.0;
-      i_has_speeds = false;
     }
-    const bool to_j = newton_pair || j < nlocal;
-    count[i]++;
-    if (to_j) count[j]++;
-    if (!(reads[i] | reads[j])) continue;
-
     const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
     const double rsq = dx * dx + dy * dy + dz * dz;
     add_pair_speeds(i, j, dx, dy, dz, rsq, to_j, vrel_i, vshear_i);
-    i_has_speeds = true;
   }
-  if (i_has_speeds) {
+  if (i_run >= 0) {
     speed_sums[i_run][VREL] += vrel_i;
     speed_sums[i_run][VSHEAR] += vshear_i;
   }

@@ -99,6 +99,12 @@ class StepTable {
 
   // whether the shear speed v_s or the relative speed v_rel can change the result
   bool uses_shear_speed() const { return !constant_lambda; }
+  // lambda where it does not read v_s: lambda(v_s) for every finite v_s
+  // (kv = 0 gives 0 * v_s + lambda_c = lambda_c; an infinite lambda stays infinite)
+  double lambda_without_shear() const { return retarding_time(params, 0.0); }
+  // the state where the hysteresis does not read v_rel: always rolling
+  // (vstart = vstop = 0) or always sliding (both infinite), for finite v_rel
+  bool state_without_relative_speed() const { return params.vstart == 0.0; }
   bool uses_relative_speed() const
   {
     const bool always_rolling = params.vstart == 0.0 && params.vstop == 0.0;

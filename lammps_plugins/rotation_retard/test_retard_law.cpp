@@ -66,6 +66,7 @@ int main()
   check(close(fixed.factor(20, fixed.lambda(7.0)), omega_factor(retarding_coefficient(20, 1.5), 1e-5, 0.004), 1e-14),
         "factor beyond the table");
   check(!fixed.uses_shear_speed(), "kv = 0 does not need v_s");
+  check(fixed.lambda_without_shear() == fixed.lambda(7.0), "kv = 0: lambda without v_s = lambda(v_s)");
   t.kv = 0.005;
   StepTable shear(t, 1e-5, 8);
   const double lam = shear.lambda(2.0);
@@ -79,6 +80,16 @@ int main()
   t.vstart = 0.0;
   t.vstop = 0.0;
   check(!StepTable(t, 1e-5, 8).uses_relative_speed(), "vstart = vstop = 0 does not need v_rel");
+  for (bool was_rolling : {false, true})
+    check(StepTable(t, 1e-5, 8).state_without_relative_speed() == next_rolling_state(was_rolling, 2.5, t),
+          "vstart = vstop = 0: the state without v_rel is the hysteresis' (rolling)");
+  Params sliding = t;
+  sliding.vstart = sliding.vstop = INF;
+  check(!StepTable(sliding, 1e-5, 8).uses_relative_speed(), "vstart = vstop = inf does not need v_rel");
+  for (bool was_rolling : {false, true})
+    check(StepTable(sliding, 1e-5, 8).state_without_relative_speed() ==
+              next_rolling_state(was_rolling, 2.5, sliding),
+          "vstart = vstop = inf: the state without v_rel is the hysteresis' (sliding)");
   t.vstart = 3.0;
   check(StepTable(t, 1e-5, 8).uses_relative_speed(), "vstart = 3 needs v_rel");
 

@@ -18,16 +18,18 @@ from workflows.deck_runner import run_deck
 FLOW = "tests/decks/retard_flow.in"
 
 
-def flow(out, pair_contacts, nprocs, pair="granular_hooke"):
+def flow(out, pair_contacts, nprocs, pair="granular_hooke", newton="on"):
     run = run_deck(FLOW, out, {"settle": 3000, "steps": 100, "pair": pair,
-                               "pair_contacts": pair_contacts}, nprocs)
+                               "pair_contacts": pair_contacts, "newton": newton}, nprocs)
     return run.output, read_last(out / "final.dump")
 
 
-@pytest.mark.parametrize("nprocs", [1, 2])
-def test_contact_list_gives_the_sweeps_contacts_bit_for_bit(out, nprocs):
-    log_list, listed = flow(out / "list", "list", nprocs)
-    _, sweep = flow(out / "sweep", "sweep", nprocs)
+# newton off: a pair across ranks is listed on both, and only its owned atom's
+# count is kept on each (the list's second atoms are counted by the fix)
+@pytest.mark.parametrize("nprocs,newton", [(1, "on"), (2, "on"), (2, "off")])
+def test_contact_list_gives_the_sweeps_contacts_bit_for_bit(out, nprocs, newton):
+    log_list, listed = flow(out / "list", "list", nprocs, newton=newton)
+    _, sweep = flow(out / "sweep", "sweep", nprocs, newton=newton)
     assert "pair contacts from pair style granular/hooke's contact list" in log_list
     # a flow with contacts, wall contacts and both states, or the match means little
     assert listed["f_retard[1]"].sum() > 100
