@@ -9,7 +9,9 @@
  * walks each wall's array once, adds only the atoms in contact, and reduces
  * every wall over the ranks in one MPI_Allreduce. The sums run over the atoms
  * in the same order as compute reduce's, so the values are the same to the
- * last bit (tests/plugins/wall_force/). */
+ * last bit (tests/plugins/wall_force/). A fix wall/gran/hooke keeps the list
+ * of its atoms in contact (common/wall_contact_atoms.h), in atom order: its
+ * sums run over that list alone, the same atoms in the same order. */
 
 #include "compute_wall_gran_force.h"
 
@@ -18,6 +20,8 @@
 #include "fix.h"
 #include "modify.h"
 #include "update.h"
+
+#include "wall_contact_atoms.h"
 
 #include <cstring>
 
@@ -61,6 +65,13 @@ void ComputeWallGranForce::init()
                  wall_id);
     walls.push_back(wall);
   }
+  wall_lists.assign(walls.size(), nullptr);
+  for (std::size_t w = 0; w < walls.size(); w++) {
+    if (std::strcmp(walls[w]->style, "wall/gran/hooke") != 0) continue;
+    int dim = 0;
+    auto *listed = static_cast<WallContactAtoms *>(walls[w]->extract("contact_atoms", dim));
+    if (listed && listed->layout == WallContactAtoms::LAYOUT) wall_lists[w] = listed;
+  }
 }
 
 void ComputeWallGranForce::compute_vector()
@@ -78,7 +89,16 @@ void ComputeWallGranForce::compute_vector()
     // the wall fills only the rows of the atoms of its own group (the rest
     // are cleared): both bits are read from the mask before any row
     const int both = groupbit | wall->groupbit;
-    if (contact) {
+    const WallContactAtoms *listed = wall_lists[w];
+    if (contact && listed && listed->current(update->ntimestep, nlocal)) {
+      for (int k = 0; k < listed->count; k++) {
+        const int i = listed->atoms[k];
+        if ((mask[i] & both) != both || contact[i][0] <= 0.0) continue;
+        fx += contact[i][1];
+        fy += contact[i][2];
+        fz += contact[i][3];
+      }
+    } else if (contact) {
       for (int i = 0; i < nlocal; i++) {
         if ((mask[i] & both) != both || contact[i][0] <= 0.0) continue;
         fx += contact[i][1];

@@ -23,6 +23,9 @@ class ComputeWallGranForce : public Compute {
  private:
   std::vector<std::string> wall_ids;
   std::vector<class Fix *> walls;    // resolved in init()
+  // each wall's list of its atoms in contact, where it keeps one (fix
+  // wall/gran/hooke); null otherwise
+  std::vector<struct WallContactAtoms *> wall_lists;
   double *local;                     // this rank's sums, before the reduction
 };
 

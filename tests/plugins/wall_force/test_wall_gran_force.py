@@ -23,9 +23,10 @@ def forces(out):
     return np.loadtxt(out / "forces.txt", comments="#")[:, 1:]
 
 
-@pytest.mark.parametrize("nprocs", [1, 2])
-def test_the_plugin_sums_the_walls_as_stock_compute_reduce_does(tmp_path, nprocs):
-    run_deck("tests/decks/wall_force_probe.in", tmp_path, {}, nprocs=nprocs)
+# walls hooke: fix wall/gran/hooke's lists of its atoms in contact are summed
+@pytest.mark.parametrize("nprocs,walls", [(1, "stock"), (2, "stock"), (1, "hooke"), (2, "hooke")])
+def test_the_plugin_sums_the_walls_as_stock_compute_reduce_does(tmp_path, nprocs, walls):
+    run_deck("tests/decks/wall_force_probe.in", tmp_path, {"walls": walls}, nprocs=nprocs)
     table = forces(tmp_path)
     assert table.shape == (101, 18)    # steps 0, 200, ..., 20000
     # the balls load both walls (the sides through the tilted gravity) for most of the run
