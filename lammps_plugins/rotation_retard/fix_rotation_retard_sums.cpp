@@ -305,14 +305,17 @@ __attribute__((always_inline)) inline void FixRotationRetard::add_wall_speeds(in
 }
 
 // Walls that list their atoms in contact (fix wall/gran/hooke): one pass
-// starts the sums, each wall adds its listed atoms, one pass sets the wall
-// counts and speed flags; the same sums as add_wall's passes, wall by wall.
+// starts the sums, the wall counts and the speed flags as for an atom with
+// no wall contact, and each wall adds its listed atoms and sets their flags
+// to the ball-wall set's; the same sums as add_wall's passes, wall by wall.
 void FixRotationRetard::start_sums_from_wall_lists()
 {
   const int nlocal = atom->nlocal;
   for (int i = 0; i < nlocal; i++) {
     contact_count[i] = 0;
+    wall_count[i] = 0;
     speed_sums[i][VREL] = speed_sums[i][VSHEAR] = 0.0;
+    reads_speeds[i] = bb_reads_speeds;
   }
   for (size_t w = 0; w < walls.size(); w++) {
     const WallContactAtoms &listed = *wall_lists[w];
@@ -320,13 +323,10 @@ void FixRotationRetard::start_sums_from_wall_lists()
     for (int k = 0; k < listed.count; k++) {
       const int i = listed.atoms[k];
       contact_count[i]++;
+      wall_count[i]++;
+      reads_speeds[i] = bw_reads_speeds;
       if (bw_reads_speeds) add_wall_speeds(i, contact[i]);
     }
-  }
-  for (int i = 0; i < nlocal; i++) {
-    const int c = contact_count[i];
-    wall_count[i] = c;
-    reads_speeds[i] = c > 0 ? bw_reads_speeds : bb_reads_speeds;
   }
 }
 

@@ -167,6 +167,7 @@ def test_tiny_psm_without_matrix_has_zero_row_forces(out):
     (CHUTE, {"start_in": "/nonexistent/start.data"}, "chute: -var start_in /nonexistent/start.data: no such file"),
     (CHUTE, {"box": "tight"}, "chute: -var box must be fixed or fit, got tight"),
     (CHUTE, {"wall_fix": "fast"}, "chute: -var wall_fix must be hooke or stock, got fast"),
+    (CHUTE, {"balance_weight": "atoms"}, "chute: -var balance_weight must be none, time or neigh, got atoms"),
     (CHUTE, {"box": "fit", "lost": "warn"},
      "chute: -var box fit checks for lost balls by stopping the run; it needs -var lost error, got warn"),
     (PSM, {"preset": "huge"}, "psm: -var preset must be tiny, small or paper, got huge"),
