@@ -59,12 +59,17 @@ WALL_REACH_SRC := wall_reach/fix_wall_reach.cpp wall_reach/wall_reach_plugin.cpp
 $(BUILD)/wallreachplugin.so: $(WALL_REACH_SRC) wall_reach/*.h $(COMMON_H) $(BUILD)/lammps_version.h
 	$(CXX) $(CXXFLAGS) -O3 -shared -o $@.tmp $(WALL_REACH_SRC) && mv $@.tmp $@
 
-GRANULAR_HOOKE_SRC := granular_hooke/pair_granular_hooke.cpp granular_hooke/fix_wall_gran_hooke.cpp \
-                      granular_hooke/fix_wall_gran_hooke_atoms.cpp \
+GRANULAR_HOOKE_SRC := granular_hooke/pair_granular_hooke.cpp granular_hooke/pair_granular_hooke_batch.cpp \
+                      granular_hooke/fix_wall_gran_hooke.cpp granular_hooke/fix_wall_gran_hooke_atoms.cpp \
                       granular_hooke/granular_hooke_plugin.cpp
-# (no -march=native or -ffast-math: the contact must round as pair granular's does)
+# The contact must round as pair granular's does: no -ffast-math, and no
+# fused multiply-adds (-ffp-contract=off). The batched contacts' loop
+# (hooke_contact_batch.h) is vectorised only without errno from sqrt and
+# with IEEE non-stop arithmetic assumed (-fno-math-errno -fno-trapping-math:
+# neither changes a result); -march=native for the machine's widest lanes.
+GRANULAR_HOOKE_FLAGS := -O3 -march=native -ffp-contract=off -fno-math-errno -fno-trapping-math -fopenmp-simd
 $(BUILD)/granularhookeplugin.so: $(GRANULAR_HOOKE_SRC) granular_hooke/*.h $(COMMON_H) $(BUILD)/lammps_version.h
-	$(CXX) $(CXXFLAGS) -O3 -shared -o $@.tmp $(GRANULAR_HOOKE_SRC) && mv $@.tmp $@
+	$(CXX) $(CXXFLAGS) $(GRANULAR_HOOKE_FLAGS) -shared -o $@.tmp $(GRANULAR_HOOKE_SRC) && mv $@.tmp $@
 
 # The RPY kernels as a plain shared library, for tests against pygrpy (ctypes).
 $(BUILD)/librpykernel.so: rotne_prager/rpy_capi.cpp rotne_prager/*.h
@@ -76,14 +81,19 @@ all: $(BUILD)/librpykernel.so
 # Native tests of the kernels (no LAMMPS), on common/native_test.h; run by
 # tests/plugins/test_native_kernels.py.
 NATIVE_TESTS := $(BUILD)/test_retard_law $(BUILD)/test_walton_braun_law $(BUILD)/test_rpy_blocks \
-                $(BUILD)/test_chute_bed_profile
+                $(BUILD)/test_chute_bed_profile $(BUILD)/test_hooke_batch
 $(BUILD)/test_retard_law: rotation_retard/test_retard_law.cpp rotation_retard/retard_law.h common/native_test.h
 $(BUILD)/test_walton_braun_law: walton_braun/test_walton_braun_law.cpp walton_braun/walton_braun_law.h $(COMMON_H)
 $(BUILD)/test_rpy_blocks: rotne_prager/test_rpy_blocks.cpp rotne_prager/rpy_blocks.h common/native_test.h
 $(BUILD)/test_chute_bed_profile: regions/test_chute_bed_profile.cpp regions/chute_bed_profile.h common/native_test.h
-$(NATIVE_TESTS):
+$(filter-out $(BUILD)/test_hooke_batch,$(NATIVE_TESTS)):
 	@mkdir -p $(BUILD)
 	g++ -std=c++17 -O2 -Wall -Wextra -Icommon -o $@ $<
+# the batched contacts are tested as the plugin compiles them
+$(BUILD)/test_hooke_batch: granular_hooke/test_hooke_batch.cpp granular_hooke/hooke_contact.h \
+                           granular_hooke/hooke_contact_batch.h common/native_test.h
+	@mkdir -p $(BUILD)
+	g++ -std=c++17 -Wall -Wextra $(GRANULAR_HOOKE_FLAGS) -Icommon -o $@ $<
 
 native-tests: $(NATIVE_TESTS)
 

@@ -12,6 +12,7 @@
 #include "utils.h"
 
 #include "hooke_args.h"
+#include "hooke_contact_batch.h"
 #include "neigh_history_head.h"
 #include "plugin_args.h"
 #include "size_list_cutoff.h"
@@ -29,12 +30,12 @@ namespace {
 // between ranks), and a restart file's per-atom history finds it by this ID.
 const char HISTORY_ID[] = "NEIGH_HISTORY_GRANULAR_HOOKE";
 const char PLACEHOLDER_ID[] = "NEIGH_HISTORY_GRANULAR_HOOKE_DUMMY";
-constexpr int HISTORY_SIZE = 3;    // the tangential spring xi
 using HookeArgs::NGIVEN;
 }    // namespace
 
 PairGranularHooke::PairGranularHooke(LAMMPS *lmp) :
-    Pair(lmp), coeffs(nullptr), given(nullptr), history(nullptr), freeze_group_bit(0)
+    Pair(lmp), coeffs(nullptr), given(nullptr), history(nullptr), freeze_group_bit(0),
+    batch(new HookeContact::Batch)
 {
   single_enable = 0;
   no_virial_fdotr_compute = 1;    // torques: the virial is tallied per contact
@@ -165,7 +166,7 @@ void PairGranularHooke::compute(int eflag, int vflag)
   // factor is 1. The contact list is offered in atomic systems only (an
   // excluded special pair is skipped without a touch test).
   if (atom->molecular != Atom::ATOMIC) {
-    compute_pairs<true, false>();
+    compute_with_special_bonds();
   } else if (contacts.wanted) {
     contacts.npairs = 0;
     const int nlocal = atom->nlocal;
@@ -176,12 +177,12 @@ void PairGranularHooke::compute(int eflag, int vflag)
     }
     // the loop writes the count of every atom in its list: the others have none
     if (list->inum != nlocal && nlocal > 0) memset(contacts.first_counts, 0, sizeof(int) * nlocal);
-    compute_pairs<false, true>();
+    compute_batched<true>();
     contacts.step = update->ntimestep;
     contacts.nlocal = atom->nlocal;
     contacts.nghost = atom->nghost;
   } else {
-    compute_pairs<false, false>();
+    compute_batched<false>();
   }
 }
 
@@ -194,8 +195,9 @@ void PairGranularHooke::grow_contacts(int need)
   memory->grow(contacts.pairs, contacts.capacity, "pair:contact_pairs");
 }
 
-template <bool SPECIAL, bool RECORD>
-void PairGranularHooke::compute_pairs()
+// Molecular systems: one pair at a time, each force scaled by its
+// special-bond factor (no contact list: it is offered in atomic systems only).
+void PairGranularHooke::compute_with_special_bonds()
 {
   const double *radius = atom->radius, *rmass = atom->rmass;
   const int *type = atom->type, *mask = atom->mask;
@@ -231,16 +233,14 @@ void PairGranularHooke::compute_pairs()
     int *touch = firsttouch[i];
     double *allhistory = firsthistory[i];
     const int jnum = numneigh[i];
-    if (RECORD) grow_contacts(2 * jnum);    // at most every neighbour touches
-    int *record = RECORD ? contacts.pairs + 2 * contacts.npairs : nullptr;
     // i's sums in registers, in the order they were added to f[i] and
     // torque[i] (no j is i, so nothing else writes them meanwhile)
     double fi[3] = {f[3 * i], f[3 * i + 1], f[3 * i + 2]};
     double ti[3] = {torque[3 * i], torque[3 * i + 1], torque[3 * i + 2]};
     for (int jj = 0; jj < jnum; jj++) {
       int j = jlist[jj];
-      const double factor = SPECIAL ? special_lj[sbmask(j)] : 1.0;
-      if (SPECIAL && factor == 0.0) continue;    // as pair granular: excluded pairs untouched
+      const double factor = special_lj[sbmask(j)];
+      if (factor == 0.0) continue;    // as pair granular: excluded pairs untouched
       j &= NEIGHMASK;
       const double dx[3] = {xi - x[3 * j], yi - x[3 * j + 1], zi - x[3 * j + 2]};
       const double rsq = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
@@ -256,10 +256,6 @@ void PairGranularHooke::compute_pairs()
         continue;
       }
       touch[jj] = 1;
-      if (RECORD) {
-        *record++ = i;
-        *record++ = j;
-      }
 
       double meff = rmass[i] * rmass[j] / (rmass[i] + rmass[j]);
       if (mask[i] & freeze_group_bit) meff = rmass[j];
@@ -283,13 +279,6 @@ void PairGranularHooke::compute_pairs()
     for (int k = 0; k < 3; k++) {
       f[3 * i + k] = fi[k];
       torque[3 * i + k] = ti[k];
-    }
-    if (RECORD) {
-      // i's count from the totals before and after its run (no count kept
-      // through the loop: one more live register slowed it by 3 %)
-      const int before = contacts.npairs;
-      contacts.npairs = static_cast<int>(record - contacts.pairs) / 2;
-      contacts.first_counts[i] = contacts.npairs - before;
     }
   }
 }

@@ -16,6 +16,12 @@
 #include "hooke_contact.h"
 #include "pair_contact_list.h"
 
+#include <memory>
+
+namespace HookeContact {
+struct Batch;
+}
+
 namespace LAMMPS_NS {
 
 class PairGranularHooke : public Pair {
@@ -42,7 +48,11 @@ class PairGranularHooke : public Pair {
   void allocate();
   void set_coeffs(int i, int j, const double *numbers, int damping);
   void grow_contacts(int need);
-  template <bool SPECIAL, bool RECORD> void compute_pairs();
+  void compute_with_special_bonds();
+  // the atomic systems' loop: pairs solved in batches (pair_granular_hooke_batch.cpp)
+  template <bool RECORD> void compute_batched();
+  std::unique_ptr<HookeContact::Batch> batch;
+  static constexpr int HISTORY_SIZE = 3;    // the tangential spring xi
 };
 
 }    // namespace LAMMPS_NS

@@ -13,7 +13,8 @@ import pytest
 ROOT = Path(__file__).resolve().parents[2]
 PLUGINS = ROOT / "lammps_plugins"
 
-CHECKS = {"test_retard_law": 34, "test_walton_braun_law": 17, "test_rpy_blocks": 11, "test_chute_bed_profile": 12}
+CHECKS = {"test_retard_law": 34, "test_walton_braun_law": 17, "test_rpy_blocks": 11, "test_chute_bed_profile": 12,
+          "test_hooke_batch": 6}
 
 
 @pytest.mark.parametrize("name", sorted(CHECKS))
