@@ -10,6 +10,7 @@
 #include "update.h"
 
 #include "hooke_args.h"
+#include "hooke_contact_batch.h"
 
 #include <cmath>
 #include <cstring>
@@ -27,7 +28,7 @@ constexpr double BIG = 1.0e20;    // fix wall/gran's position of a NULL plane
 FixWallGranHooke::FixWallGranHooke(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), idregion(nullptr), region(nullptr), slots(1), dt(0.0), ncontact(nullptr),
     walls(nullptr), history(nullptr), row_set(nullptr), slot_of(nullptr), dynamic_groups(false),
-    members_nlocal(-1)
+    members_nlocal(-1), batch(new HookeContact::Batch)
 {
   const std::string what = WHAT;
   if (narg < 6 || strcmp(arg[3], "granular") != 0 || strcmp(arg[4], "hooke") != 0)
@@ -249,6 +250,9 @@ void FixWallGranHooke::plane_forces()
 // fix wall/gran/region's walls (FixWallGranRegion::post_force): every
 // sub-surface of the region within the ball's radius is a contact, each with
 // its own history, matched to the last step's by the sub-surface's index.
+// The contacts are solved in batches (hooke_contact_batch.h, the scalar
+// law's bits) and added in the order found: a ball's forces only add to its
+// own rows, and no contact reads another's.
 void FixWallGranHooke::region_forces()
 {
   double **x = atom->x, **v = atom->v, **f = atom->f, **omega = atom->omega, **torque = atom->torque;
@@ -256,7 +260,29 @@ void FixWallGranHooke::region_forces()
   const bool rows = peratom_flag != 0;
   const bool advance = !update->setupflag;
   const double still[3] = {0.0, 0.0, 0.0};
-  HookeContact::Result out;
+  HookeContact::Batch &b = *batch;
+  b.wall = coeffs;
+  int owner[HookeContact::Batch::SIZE];
+  double *spring[HookeContact::Batch::SIZE];
+  b.n = 0;
+
+  auto add_batch = [&]() {
+    HookeContact::solve_walls(b, dt, advance);
+    for (int k = 0; k < b.n; k++) {
+      const int i = owner[k];
+      for (int c = 0; c < 3; c++) spring[k][c] = b.xi[c][k];
+      const double force[3] = {b.force[0][k], b.force[1][k], b.force[2][k]};
+      for (int c = 0; c < 3; c++) {
+        f[i][c] += force[c];
+        torque[i][c] += b.torque_i[c][k];
+      }
+      if (rows) {    // (the last contact's, as fix wall/gran/region)
+        const double d[3] = {b.dx[0][k], b.dx[1][k], b.dx[2][k]};
+        store_row(i, force, d);
+      }
+    }
+    b.n = 0;
+  };
 
   gather_members();
   for (const int i : members) {
@@ -277,16 +303,24 @@ void FixWallGranHooke::region_forces()
         xi[0] = xi[1] = xi[2] = 0.0;
         continue;
       }
+      if (b.n == HookeContact::Batch::SIZE) add_batch();
+      const int k = b.n++;
       const double d[3] = {c.delx, c.dely, c.delz};
-      HookeContact::contact_at<true>(coeffs, d, r, radi, radi, c.radius, v[i], still, omega[i], still,
-                                     rmass[i], dt, advance, xi, out);
-      for (int k = 0; k < 3; k++) {
-        f[i][k] += out.force[k];
-        torque[i][k] += out.torque_i[k];
+      for (int dim = 0; dim < 3; dim++) {
+        b.dx[dim][k] = d[dim];
+        b.vr[dim][k] = v[i][dim] - still[dim];
+        b.wr[dim][k] = radi * omega[i][dim] + c.radius * still[dim];
+        b.xi[dim][k] = xi[dim];
       }
-      if (rows) store_row(i, out.force, d);    // (the last contact's, as fix wall/gran/region)
+      b.r[k] = r;
+      b.radi[k] = radi;
+      b.radj[k] = c.radius;
+      b.meff[k] = rmass[i];
+      owner[k] = i;
+      spring[k] = xi;
     }
   }
+  add_batch();
 }
 
 // The slot of each of atom i's nc contacts (slot_of), as

@@ -10,7 +10,12 @@
 #include "hooke_contact.h"
 #include "wall_contact_atoms.h"
 
+#include <memory>
 #include <vector>
+
+namespace HookeContact {
+struct Batch;
+}
 
 namespace LAMMPS_NS {
 
@@ -64,6 +69,7 @@ class FixWallGranHooke : public Fix {
   WallContactAtoms touched;    // this step's atoms in contact (extract "contact_atoms")
   bool dynamic_groups;
   int members_nlocal;
+  std::unique_ptr<HookeContact::Batch> batch;    // region contacts solved together
 
   int *walls_of(int i) const { return walls + static_cast<bigint>(i) * slots; }
   double *history_of(int i) const { return history + static_cast<bigint>(i) * slots * HISTORY; }

@@ -1,4 +1,4 @@
-/* Ball-ball contacts of hooke_contact.h, many at a time: the same formulas,
+/* Contacts of hooke_contact.h (ball-ball, and ball-wall), many at a time: the same formulas,
  * each contact's arithmetic in the same order, so that every lane gives the
  * scalar law's result to the last bit (IEEE square roots and divisions are
  * correctly rounded in SIMD lanes too; test_hooke_batch.cpp compares them).
@@ -27,27 +27,32 @@ struct Batch {
   // velocity r_i w_i + r_j w_j, the effective mass, the pair's coefficients,
   // the spring history (advanced in place), 1 for coeff_restitution damping
   double dx[3][SIZE], rsq[SIZE], radi[SIZE], radj[SIZE];
+  double r[SIZE];    // walls: the distance to the wall as the region gives it (rsq unused)
   double vr[3][SIZE], wr[3][SIZE], meff[SIZE];
   double kn[SIZE], damp[SIZE], kt[SIZE], xt[SIZE], mu[SIZE];
   double xi[3][SIZE];
   int restitution[SIZE];
+  Coeffs wall;    // walls: the wall's one coefficient set (kn ... restitution unused)
   // outputs: the force on i, the torques on i and j
   double force[3][SIZE], torque_i[3][SIZE], torque_j[3][SIZE];
 };
 
-// contact_at<false> of hooke_contact.h for contacts [0, b.n) of the batch
-// (r = sqrt(rsq), radsum = radi + radj, as contact() passes them). Every
-// quotient is computed and then kept or not, so that the loop has no
+// contact_at<WALL> of hooke_contact.h for contacts [0, b.n) of the batch:
+// pairs with r = sqrt(rsq) and radsum = radi + radj, as contact() passes
+// them; walls (WALL) with r as given, radsum = radi and radj the wall's
+// curvature radius, as fix wall/gran/hooke passes them, and the wall's
+// coefficients (no torque on j).
+// Every quotient is computed and then kept or not, so that the loop has no
 // branches (a lane's unused quotient may be inf or NaN; it is never kept).
-template <bool ADVANCE> inline void solve_lanes(Batch &b, double dt)
+template <bool ADVANCE, bool WALL> inline void solve_lanes(Batch &b, double dt)
 {
   constexpr double EPSILON = 1e-10;
   const int n = b.n;
 #pragma omp simd
   for (int k = 0; k < n; k++) {
     const double radi = b.radi[k], radj = b.radj[k];
-    const double r = std::sqrt(b.rsq[k]);
-    const double radsum = radi + radj;
+    const double r = WALL ? b.r[k] : std::sqrt(b.rsq[k]);
+    const double radsum = WALL ? radi : radi + radj;
     const double rinv = 1.0 / r;
     const double delta = radsum - r;
     const double n0 = b.dx[0][k] * rinv, n1 = b.dx[1][k] * rinv, n2 = b.dx[2][k] * rinv;
@@ -59,15 +64,19 @@ template <bool ADVANCE> inline void solve_lanes(Batch &b, double dt)
     const double vtr1 = vt1 - (wr2 * n0 - wr0 * n2);
     const double vtr2 = vt2 - (wr0 * n1 - wr1 * n0);
 
-    const double kn = b.kn[k], kt = b.kt[k], meff = b.meff[k];
+    const double kn = WALL ? b.wall.kn : b.kn[k], kt = WALL ? b.wall.kt : b.kt[k];
+    const double damp = WALL ? b.wall.damp : b.damp[k], xt = WALL ? b.wall.xt : b.xt[k];
+    const double mu = WALL ? b.wall.mu : b.mu[k];
+    const bool restitution = WALL ? b.wall.damping == COEFF_RESTITUTION : b.restitution[k] != 0;
+    const double meff = b.meff[k];
     const double Fne = kn * delta;
     const double quotient = meff * Fne / delta;
     double arg = delta > 0.0 ? quotient : 0.0;
     arg = arg < 0.0 ? 0.0 : arg;
-    const double eta = b.restitution[k] ? b.damp[k] * std::sqrt(arg) : b.damp[k] * meff;
+    const double eta = restitution ? damp * std::sqrt(arg) : damp * meff;
     const double Fntot = Fne + (-eta * vnnr);
-    const double Fscrit = std::fabs(Fntot) * b.mu[k];
-    const double damp_t = b.xt[k] * eta;
+    const double Fscrit = std::fabs(Fntot) * mu;
+    const double damp_t = xt * eta;
 
     double x0 = b.xi[0][k], x1 = b.xi[1][k], x2 = b.xi[2][k];
     if (ADVANCE) {
@@ -108,6 +117,12 @@ template <bool ADVANCE> inline void solve_lanes(Batch &b, double dt)
     b.force[1][k] = Fntot * n1 + fs1;
     b.force[2][k] = Fntot * n2 + fs2;
     const double t0 = -(n1 * fs2 - n2 * fs1), t1 = -(n2 * fs0 - n0 * fs2), t2 = -(n0 * fs1 - n1 * fs0);
+    if (WALL) {
+      b.torque_i[0][k] = radi * t0;
+      b.torque_i[1][k] = radi * t1;
+      b.torque_i[2][k] = radi * t2;
+      continue;
+    }
     const double arm_i = radi - 0.5 * delta, arm_j = radj - 0.5 * delta;
     b.torque_i[0][k] = arm_i * t0;
     b.torque_i[1][k] = arm_i * t1;
@@ -121,8 +136,15 @@ template <bool ADVANCE> inline void solve_lanes(Batch &b, double dt)
 // advance: not on the setup force call, as pair granular
 inline void solve(Batch &b, double dt, bool advance)
 {
-  if (advance) solve_lanes<true>(b, dt);
-  else solve_lanes<false>(b, dt);
+  if (advance) solve_lanes<true, false>(b, dt);
+  else solve_lanes<false, false>(b, dt);
+}
+
+// a wall's contacts: its coefficients in b.wall, m_eff the ball's mass
+inline void solve_walls(Batch &b, double dt, bool advance)
+{
+  if (advance) solve_lanes<true, true>(b, dt);
+  else solve_lanes<false, true>(b, dt);
 }
 
 }    // namespace HookeContact

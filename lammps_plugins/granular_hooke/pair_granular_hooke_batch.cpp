@@ -130,10 +130,6 @@ template <bool RECORD> void PairGranularHooke::compute_batched()
       }
       if (b.n == HookeContact::Batch::SIZE) add_batch();
       const int k = b.n++;
-      double meff = rmass[i] * rmass[j] / (rmass[i] + rmass[j]);
-      if (mask[i] & freeze_group_bit) meff = rmass[j];
-      if (mask[j] & freeze_group_bit) meff = rmass[i];
-      const HookeContact::Coeffs &c = coeffs[itype][type[j]];
       const double *vj = v + 3 * j, *wj = omega + 3 * j;
       b.dx[0][k] = dx;
       b.dx[1][k] = dy;
@@ -146,6 +142,10 @@ template <bool RECORD> void PairGranularHooke::compute_batched()
         b.wr[d][k] = radi * wi[d] + radj * wj[d];
         b.xi[d][k] = xi_history[d];
       }
+      double meff = rmass[i] * rmass[j] / (rmass[i] + rmass[j]);
+      if (mask[i] & freeze_group_bit) meff = rmass[j];
+      if (mask[j] & freeze_group_bit) meff = rmass[i];
+      const HookeContact::Coeffs &c = coeffs[itype][type[j]];
       b.meff[k] = meff;
       b.kn[k] = c.kn;
       b.damp[k] = c.damp;

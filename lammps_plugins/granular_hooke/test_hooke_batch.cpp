@@ -127,6 +127,58 @@ Outcome compare(const std::vector<Case> &cases, bool advance, double dt)
   return o;
 }
 
+// The wall form (fix wall/gran/hooke's region contacts): the case's ball
+// against a wall at distance r < radi along dx, of curvature radius radj
+// (0, a plane, for a third of the cases), the wall at rest; the count of
+// outputs that differ.
+int compare_walls(const std::vector<Case> &cases, bool advance, double dt)
+{
+  const double still[3] = {0.0, 0.0, 0.0};
+  int differ = 0;
+  Batch b;
+  std::vector<Case> walls = cases;
+  for (size_t n = 0; n < walls.size(); n++) {
+    Case &k = walls[n];
+    const double r = std::sqrt(k.rsq);
+    const double scale = k.radi * (0.95 + 0.05 * (static_cast<double>(n % 7) / 7.0)) / r;
+    for (double &d : k.dx) d *= scale;
+    if (n % 3 == 0) k.radj = 0.0;
+    k.c = cases[0].c;    // a wall's one coefficient set
+  }
+  b.wall = cases[0].c;
+  for (size_t start = 0; start < walls.size(); start += Batch::SIZE) {
+    b.n = 0;
+    std::vector<Result> scalar;
+    std::vector<Case> after;
+    for (size_t n = start; n < walls.size() && b.n < Batch::SIZE; n++) {
+      Case k = walls[n];
+      const double r = std::sqrt(k.dx[0] * k.dx[0] + k.dx[1] * k.dx[1] + k.dx[2] * k.dx[2]);
+      const int l = b.n++;
+      for (int d = 0; d < 3; d++) {
+        b.dx[d][l] = k.dx[d];
+        b.vr[d][l] = k.vi[d] - still[d];
+        b.wr[d][l] = k.radi * k.wi[d] + k.radj * still[d];
+        b.xi[d][l] = k.xi[d];
+      }
+      b.r[l] = r;
+      b.radi[l] = k.radi;
+      b.radj[l] = k.radj;
+      b.meff[l] = k.meff;
+      Result out;
+      contact_at<true>(k.c, k.dx, r, k.radi, k.radi, k.radj, k.vi, still, k.wi, still, k.meff, dt, advance,
+                       k.xi, out);
+      scalar.push_back(out);
+      after.push_back(k);
+    }
+    solve_walls(b, dt, advance);
+    for (int l = 0; l < b.n; l++)
+      for (int d = 0; d < 3; d++)
+        differ += !same_bits(b.force[d][l], scalar[l].force[d]) +
+            !same_bits(b.torque_i[d][l], scalar[l].torque_i[d]) + !same_bits(b.xi[d][l], after[l].xi[d]);
+  }
+  return differ;
+}
+
 // how many cases slide: |F_t| at the Coulomb cap, recomputed from the scalar law's inputs
 int count_sliding(const std::vector<Case> &cases, double dt)
 {
@@ -157,6 +209,8 @@ int main()
   const Outcome setup = compare(cases, false, dt);
   check(setup.force == 0 && setup.torque == 0 && setup.history == 0,
         "setup call (no advance): batch equals the scalar law bit for bit");
+  check(compare_walls(cases, true, dt) == 0, "wall contacts: batch forces, torques and springs equal the scalar law's");
+  check(compare_walls(cases, false, dt) == 0, "wall contacts, setup call: batch equals the scalar law");
   const int sliding = count_sliding(cases, dt);
   std::printf("# %d of %zu cases slide\n", sliding, cases.size());
   check(sliding > 500 && sliding < 4500, "the cases both slide and stick");
