@@ -31,9 +31,11 @@ ROTATION_RETARD_SRC := rotation_retard/fix_rotation_retard.cpp rotation_retard/f
                        rotation_retard/pair_touch_flags.cpp \
                        rotation_retard/rotation_retard_plugin.cpp $(COMMON_SRC)
 # (-fno-semantic-interposition: the pair passes' helper is then inlined, not
-# called through the PLT for every pair whose speeds are read)
+# called through the PLT for every pair whose speeds are read; the contact
+# speeds' lanes, contact_speed_lanes.h, vectorised as the plugin's batched
+# contacts are, GRANULAR_HOOKE_FLAGS below: the same bits)
 $(BUILD)/rotationretardplugin.so: $(ROTATION_RETARD_SRC) rotation_retard/*.h $(COMMON_H) $(BUILD)/lammps_version.h
-	$(CXX) $(CXXFLAGS) -fno-semantic-interposition -shared -o $@.tmp $(ROTATION_RETARD_SRC) && mv $@.tmp $@
+	$(CXX) $(CXXFLAGS) $(GRANULAR_HOOKE_FLAGS) -fno-semantic-interposition -shared -o $@.tmp $(ROTATION_RETARD_SRC) && mv $@.tmp $@
 
 ROTNE_PRAGER_SRC := rotne_prager/fix_rotne_prager.cpp rotne_prager/rotne_prager_plugin.cpp $(COMMON_SRC)
 $(BUILD)/rotnepragerplugin.so: $(ROTNE_PRAGER_SRC) rotne_prager/*.h $(COMMON_H) $(BUILD)/lammps_version.h

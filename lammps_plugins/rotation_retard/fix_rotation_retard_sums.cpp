@@ -16,6 +16,7 @@
 #include "wall_contact_atoms.h"
 
 #include "contact_kinematics.h"
+#include "contact_speed_lanes.h"
 
 #include <cmath>
 #include <cstring>
@@ -174,27 +175,54 @@ void FixRotationRetard::accumulate_listed(const PairContactList &pairs)
   // The speeds in the same pass: i's own terms are summed apart and added
   // before any later pair adds to the sums (where i's run of pairs ends, or
   // at the next pair whose speeds are read), as the touch-flag pass adds
-  // them after i's neighbours.
+  // them after i's neighbours. The pairs whose speeds are read are solved
+  // in batches (contact_speed_lanes.h) and added in the order found.
+  double **v = atom->v, **omega = atom->omega;
+  const double *radius = atom->radius;
   const int *reads = reads_speeds;
+  ContactSpeeds::Batch b;
+  int first[ContactSpeeds::Batch::SIZE], second[ContactSpeeds::Batch::SIZE];
   int i_run = -1;
   double vrel_i = 0.0, vshear_i = 0.0;
+  auto add_batch = [&]() {
+    ContactSpeeds::solve(b);
+    for (int k = 0; k < b.n; k++) {
+      const int i = first[k], j = second[k];
+      if (i != i_run) {
+        if (i_run >= 0) {
+          speed_sums[i_run][VREL] += vrel_i;
+          speed_sums[i_run][VSHEAR] += vshear_i;
+        }
+        i_run = i;
+        vrel_i = vshear_i = 0.0;
+      }
+      vrel_i += b.vrel[k];
+      vshear_i += b.vshear[k];
+      if (newton_pair || j < nlocal) {
+        double *row_j = &speed_sums[0][0] + NSPEEDS * j;
+        row_j[VREL] += b.vrel[k];
+        row_j[VSHEAR] += b.vshear[k];
+      }
+    }
+    b.n = 0;
+  };
+  b.n = 0;
   for (int k = 0; k < npairs; k++) {
     const int i = pair[2 * k], j = pair[2 * k + 1];
-    const bool to_j = newton_pair || j < nlocal;
-    count[j] += to_j;
+    count[j] += newton_pair || j < nlocal;
     if (!(reads[i] | reads[j])) continue;
-    if (i != i_run) {
-      if (i_run >= 0) {
-        speed_sums[i_run][VREL] += vrel_i;
-        speed_sums[i_run][VSHEAR] += vshear_i;
-      }
-      i_run = i;
-      vrel_i = vshear_i = 0.0;
+    if (b.n == ContactSpeeds::Batch::SIZE) add_batch();
+    const int l = b.n++;
+    const double ri = radius[i], rj = radius[j];
+    for (int c = 0; c < 3; c++) {
+      b.d[c][l] = x[i][c] - x[j][c];
+      b.v_rel[c][l] = v[i][c] - v[j][c];
+      b.w_sum[c][l] = ri * omega[i][c] + rj * omega[j][c];
     }
-    const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
-    const double rsq = dx * dx + dy * dy + dz * dz;
-    add_pair_speeds(i, j, dx, dy, dz, rsq, to_j, vrel_i, vshear_i);
+    first[l] = i;
+    second[l] = j;
   }
+  add_batch();
   if (i_run >= 0) {
     speed_sums[i_run][VREL] += vrel_i;
     speed_sums[i_run][VSHEAR] += vshear_i;
@@ -317,6 +345,9 @@ void FixRotationRetard::start_sums_from_wall_lists()
     speed_sums[i][VREL] = speed_sums[i][VSHEAR] = 0.0;
     reads_speeds[i] = bb_reads_speeds;
   }
+  double **x = atom->x, **v = atom->v, **omega = atom->omega;
+  const double *radius = atom->radius;
+  ContactSpeeds::Batch b;
   for (size_t w = 0; w < walls.size(); w++) {
     const WallContactAtoms &listed = *wall_lists[w];
     double *const *contact = walls[w]->array_atom;
@@ -325,7 +356,26 @@ void FixRotationRetard::start_sums_from_wall_lists()
       contact_count[i]++;
       wall_count[i]++;
       reads_speeds[i] = bw_reads_speeds;
-      if (bw_reads_speeds) add_wall_speeds(i, contact[i]);
+    }
+    if (!bw_reads_speeds) continue;
+    // add_wall_speeds for the listed atoms, in batches, added in list order
+    for (int start = 0; start < listed.count; start += ContactSpeeds::Batch::SIZE) {
+      b.n = 0;
+      for (int k = start; k < listed.count && b.n < ContactSpeeds::Batch::SIZE; k++) {
+        const int i = listed.atoms[k], l = b.n++;
+        const double *row = contact[i];
+        for (int c = 0; c < 3; c++) {
+          b.d[c][l] = x[i][c] - row[4 + c];
+          b.v_rel[c][l] = v[i][c];
+          b.w_sum[c][l] = radius[i] * omega[i][c];
+        }
+      }
+      ContactSpeeds::solve(b);
+      for (int l = 0; l < b.n; l++) {
+        double *sums = speed_sums[listed.atoms[start + l]];
+        sums[VREL] += b.vrel[l];
+        sums[VSHEAR] += b.vshear[l];
+      }
     }
   }
 }
