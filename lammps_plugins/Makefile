@@ -27,7 +27,7 @@ COMMON_SRC := common/fix_peratom_store.cpp
 COMMON_H   := $(wildcard common/*.h)
 
 ROTATION_RETARD_SRC := rotation_retard/fix_rotation_retard.cpp rotation_retard/fix_rotation_retard_law.cpp \
-                       rotation_retard/fix_rotation_retard_sums.cpp \
+                       rotation_retard/fix_rotation_retard_sums.cpp rotation_retard/fix_rotation_retard_walls.cpp \
                        rotation_retard/pair_touch_flags.cpp \
                        rotation_retard/rotation_retard_plugin.cpp $(COMMON_SRC)
 # (-fno-semantic-interposition: the pair passes' helper is then inlined, not

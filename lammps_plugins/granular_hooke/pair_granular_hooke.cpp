@@ -195,6 +195,17 @@ void PairGranularHooke::grow_contacts(int need)
   memory->grow(contacts.pairs, contacts.capacity, "pair:contact_pairs");
 }
 
+// The neighbour-history fix's per-neighbour touch flags and springs, checked
+// to be this pair style's and to match this rank's atoms.
+NeighHistoryHead *PairGranularHooke::checked_history_head() const
+{
+  NeighHistoryHead *head = NeighHistoryHead::of(history);
+  if (!head->matches(atom->nlocal, atom->nghost) || head->pair != this)
+    error->one(FLERR, "Pair granular/hooke: the neighbour-history arrays do not match this rank's "
+               "atoms");
+  return head;
+}
+
 // Molecular systems: one pair at a time, each force scaled by its
 // special-bond factor (no contact list: it is offered in atomic systems only).
 void PairGranularHooke::compute_with_special_bonds()
@@ -208,10 +219,7 @@ void PairGranularHooke::compute_with_special_bonds()
   // the setup force call re-evaluates the step the history already holds
   const bool advance = !update->setupflag;
 
-  NeighHistoryHead *head = NeighHistoryHead::of(history);
-  if (!head->matches(nlocal, atom->nghost) || head->pair != this)
-    error->one(FLERR, "Pair granular/hooke: the neighbour-history arrays do not match this rank's "
-               "atoms");
+  const NeighHistoryHead *head = checked_history_head();
   int **firsttouch = head->firstflag;
   double **firsthistory = head->firstvalue;
 

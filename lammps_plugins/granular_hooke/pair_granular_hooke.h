@@ -49,6 +49,7 @@ class PairGranularHooke : public Pair {
   void set_coeffs(int i, int j, const double *numbers, int damping);
   void grow_contacts(int need);
   void compute_with_special_bonds();
+  struct NeighHistoryHead *checked_history_head() const;
   // the atomic systems' loop: pairs solved in batches (pair_granular_hooke_batch.cpp)
   template <bool RECORD> void compute_batched();
   std::unique_ptr<HookeContact::Batch> batch;

@@ -42,10 +42,7 @@ template <bool RECORD> void PairGranularHooke::compute_batched()
   const double dt = update->dt;
   const bool advance = !update->setupflag;
 
-  NeighHistoryHead *head = NeighHistoryHead::of(history);
-  if (!head->matches(nlocal, atom->nghost) || head->pair != this)
-    error->one(FLERR, "Pair granular/hooke: the neighbour-history arrays do not match this rank's "
-               "atoms");
+  const NeighHistoryHead *head = checked_history_head();
   int **firsttouch = head->firstflag;
   double **firsthistory = head->firstvalue;
 

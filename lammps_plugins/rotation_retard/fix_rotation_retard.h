@@ -3,8 +3,9 @@
  * contacts reported by the named wall/gran fixes), chooses the ball-ball or
  * ball-wall parameter set, and applies the law to omega at end of step.
  * fix_rotation_retard.cpp parses and sets up; fix_rotation_retard_law.cpp
- * drives each step and applies the law; the contact sums and their
- * communication are in fix_rotation_retard_sums.cpp.
+ * drives each step and applies the law; the pair contact sums and their
+ * communication are in fix_rotation_retard_sums.cpp, the wall terms in
+ * fix_rotation_retard_walls.cpp.
  * See doc/fix_rotation_retard.rst. */
 
 #ifndef GRANULAR_AVALANCHES_FIX_ROTATION_RETARD_H
