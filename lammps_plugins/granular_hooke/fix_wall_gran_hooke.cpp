@@ -131,6 +131,7 @@ void FixWallGranHooke::init()
     if (region->dynamic_check())
       error->all(FLERR, "{}: region {} moves; this fix takes fixed walls (use fix wall/gran/region)",
                  WHAT, idregion);
+    region_contacts.bind(region);
   }
 }
 
@@ -249,7 +250,9 @@ void FixWallGranHooke::plane_forces()
 
 // fix wall/gran/region's walls (FixWallGranRegion::post_force): every
 // sub-surface of the region within the ball's radius is a contact, each with
-// its own history, matched to the last step's by the sub-surface's index.
+// its own history, matched to the last step's by the sub-surface's index
+// (the region's match() and surface() as that fix calls them, or one call
+// where the region's style makes match() redundant: region_contacts.h).
 // The contacts are solved in batches (hooke_contact_batch.h, the scalar
 // law's bits) and added in the order found: a ball's forces only add to its
 // own rows, and no contact reads another's.
@@ -286,9 +289,8 @@ void FixWallGranHooke::region_forces()
 
   gather_members();
   for (const int i : members) {
-    if (!region->match(x[i][0], x[i][1], x[i][2])) continue;
     const double radi = radius[i];
-    const int nc = region->surface(x[i][0], x[i][1], x[i][2], radi);
+    const int nc = region_contacts.find(x[i], radi);
     if (nc > slots) error->one(FLERR, "{}: more contacts of one ball with region {} than it allows", WHAT, idregion);
     if (nc == 0) {
       ncontact[i] = 0;

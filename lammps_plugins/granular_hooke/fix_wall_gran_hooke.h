@@ -8,6 +8,7 @@
 #include "fix.h"
 
 #include "hooke_contact.h"
+#include "region_contacts.h"
 #include "wall_contact_atoms.h"
 
 #include <memory>
@@ -54,6 +55,7 @@ class FixWallGranHooke : public Fix {
   double lo, hi;           // plane positions (-inf / +inf: no wall on that side)
   char *idregion;
   Region *region;
+  RegionContacts region_contacts;    // match() and surface() of the region, or one call
   int slots;               // contacts kept per atom: 1 for planes, the region's tmax
   double dt;
 

@@ -202,18 +202,31 @@ bool RegBlockRotated::in_copy(const double *own, int k, double *c) const
   return in;
 }
 
+// inside()'s test for a point x already in the own frame (own)
+bool RegBlockRotated::holds(const double *x, const double *own) const
+{
+  if (beyond_bounds(x, 0.0)) return false;
+  int kfirst, klast;
+  copies_near(own, 0.0, kfirst, klast);
+  double c[3];
+  for (int k = kfirst; k <= klast; k++)
+    if (in_copy(own, k, c)) return true;
+  return false;
+}
+
 int RegBlockRotated::inside(double x, double y, double z)
 {
   const double p[3] = {x, y, z};
   if (beyond_bounds(p, 0.0)) return 0;
-  double own[3], c[3];
+  double own[3];
   to_own(p, own);
-  int kfirst, klast;
-  copies_near(own, 0.0, kfirst, klast);
-  for (int k = kfirst; k <= klast; k++)
-    if (in_copy(own, k, c)) return 1;
-  return 0;
+  return holds(p, own) ? 1 : 0;
 }
+
+// Neither surface function has a contact at a point match() rejects:
+// surface_interior's first tests are inside()'s, and surface_exterior takes
+// inside()'s test itself, so fix wall/gran/hooke calls them without match()
+// (common/region_contacts.h).
 
 int RegBlockRotated::surface_interior(double *x, double cutoff)
 {
@@ -246,6 +259,7 @@ int RegBlockRotated::surface_exterior(double *x, double cutoff)
   if (beyond_bounds(x, cutoff)) return 0;
   double own[3];
   to_own(x, own);
+  if (holds(x, own)) return 0;    // inside a block (its surface included): not in the exterior
   int kfirst, klast;
   copies_near(own, cutoff, kfirst, klast);
   int n = 0;

@@ -77,10 +77,13 @@ int RegChuteBed::surface_interior(double *x, double cutoff)
 }
 
 // A ball below the bed (side out): the arc is convex seen from it (radius R).
+// Neither surface function has a contact at a point match() rejects (their
+// first test is inside()'s), so fix wall/gran/hooke calls them without it
+// (common/region_contacts.h).
 int RegChuteBed::surface_exterior(double *x, double cutoff)
 {
   const ChuteBed::Nearest near = profile.nearest(x[0], x[2]);
-  if (near.distance > 0.0 || -near.distance >= cutoff) return 0;
+  if (near.distance >= 0.0 || -near.distance >= cutoff) return 0;
   set_contact(near, -near.distance, near.piece == ChuteBed::ARC ? profile.radius : 0.0);
   return 1;
 }

@@ -12,7 +12,7 @@ wall/gran/region give, serial and on 2 ranks; so must the study-001 scenes.
 import numpy as np
 import pytest
 
-from postprocess.io.dump import read_last
+from postprocess.io.dump import iter_frames, read_last
 from workflows.deck_runner import run_deck
 
 FLOW = "tests/decks/wall_reach_flow.in"
@@ -71,6 +71,24 @@ def test_the_retarder_reads_the_walls_lists_to_the_same_sums(out, nprocs):
         np.testing.assert_array_equal(runs["wall/gran/hooke"][column], runs["wall/gran"][column],
                                       err_msg=column)
     assert runs["wall/gran"]["f_retard[2]"].max() > 0    # some ball touches the base
+
+
+@pytest.mark.parametrize("deck,variables,contact", [
+    ("tests/decks/block_rotated_probe.in", {"side": "out"}, "f_block[1]"),
+    ("tests/decks/block_rotated_probe.in", {"side": "in"}, "f_block[1]"),
+    ("tests/decks/block_row_probe.in", {}, "f_row[1]"),
+])
+def test_the_plugin_regions_walls_skip_match_to_the_same_bits(out, deck, variables, contact):
+    """block/rotated's surfaces answer for match() (common/region_contacts.h): wall/gran/hooke calls
+    them alone, stock wall/gran/region calls match() first; the paths must not differ by a bit."""
+    frames = {}
+    for wall_fix in ("wall/gran/hooke", "wall/gran/region"):
+        label = wall_fix.replace("/", "_")
+        run_deck(deck, out / label, {**variables, "wall_fix": wall_fix})
+        frames[wall_fix] = (out / label / "dump.probe").read_bytes()
+    assert frames["wall/gran/hooke"] == frames["wall/gran/region"]
+    touches = sum(float(f[contact].sum()) for f in iter_frames(out / "wall_gran_hooke" / "dump.probe"))
+    assert touches > 1000, "the balls must touch the block for the comparison to mean anything"
 
 
 @pytest.mark.parametrize("scene", ["channel", "chute", "psm"])
