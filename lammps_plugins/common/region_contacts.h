@@ -42,9 +42,6 @@ class RegionContacts {
     return region->interior ? region->surface_interior(at, cutoff) : region->surface_exterior(at, cutoff);
   }
 
-  // whether find() skips match(): for the tests
-  bool skips_match() const { return sided; }
-
  private:
   Region *region = nullptr;
   bool sided = false;
