@@ -202,10 +202,9 @@ bool RegBlockRotated::in_copy(const double *own, int k, double *c) const
   return in;
 }
 
-// inside()'s test for a point x already in the own frame (own)
-bool RegBlockRotated::holds(const double *x, const double *own) const
+// Whether a copy holds the point (own frame): inside()'s test past its bounding box
+bool RegBlockRotated::in_some_copy(const double *own) const
 {
-  if (beyond_bounds(x, 0.0)) return false;
   int kfirst, klast;
   copies_near(own, 0.0, kfirst, klast);
   double c[3];
@@ -220,7 +219,7 @@ int RegBlockRotated::inside(double x, double y, double z)
   if (beyond_bounds(p, 0.0)) return 0;
   double own[3];
   to_own(p, own);
-  return holds(p, own) ? 1 : 0;
+  return in_some_copy(own) ? 1 : 0;
 }
 
 // Neither surface function has a contact at a point match() rejects:
@@ -259,7 +258,8 @@ int RegBlockRotated::surface_exterior(double *x, double cutoff)
   if (beyond_bounds(x, cutoff)) return 0;
   double own[3];
   to_own(x, own);
-  if (holds(x, own)) return 0;    // inside a block (its surface included): not in the exterior
+  // inside a block (its surface included), as inside() finds it: not in the exterior
+  if (!beyond_bounds(x, 0.0) && in_some_copy(own)) return 0;
   int kfirst, klast;
   copies_near(own, cutoff, kfirst, klast);
   int n = 0;

@@ -29,7 +29,7 @@ class RegBlockRotated : public Region {
 
   bool beyond_bounds(const double *x, double reach) const;
   bool in_copy(const double *own, int k, double *c) const;
-  bool holds(const double *x, const double *own) const;
+  bool in_some_copy(const double *own) const;
 
   void to_own(const double *x, double *own) const;
   void copies_near(const double *own, double reach, int &kfirst, int &klast) const;
