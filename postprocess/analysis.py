@@ -29,6 +29,7 @@ The shape of every analysis's results:
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Any, Callable, ClassVar, Iterable
 
@@ -187,6 +188,19 @@ class Analysis:
     def report(self) -> str:
         """The lines the command line prints after a run."""
         return ", ".join(f"{k} = {_number(self.results.get(k))}" for k in self.scalars[:2])
+
+    def why_undefined(self, name: str) -> str:
+        """Why scalar ``name`` is None or not finite for this input (the CLI leaves it out of its JSON)."""
+        return "undefined for this input"
+
+    def undefined_scalars(self) -> dict[str, str]:
+        """The scalars that are None, NaN or infinite, each with the reason."""
+        bad = {}
+        for name in self.scalars or ():    # None: an open set (DeckResult), taken as written
+            value = self.results.get(name)
+            if value is None or (isinstance(value, float) and not math.isfinite(value)):
+                bad[name] = self.why_undefined(name)
+        return bad
 
     def csv_rows(self):
         """The rows of the CSV output: by default the series."""

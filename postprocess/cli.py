@@ -15,7 +15,9 @@ Exit codes: 0 success, 2 bad input or any other failure (one line on stderr
 naming the file and the frame or line; never a traceback). Warnings (say,
 frames compared over a changed atom set) are one line each on stderr.
 Outputs are written under a temporary name and renamed, so a failed run
-leaves none.
+leaves none. The JSON holds no null and no NaN for a scalar: a scalar that
+is undefined for the input (say, mu_global when nothing moved) is left out,
+with a warning saying why (the Python API gives None there).
 """
 
 from __future__ import annotations
@@ -36,6 +38,10 @@ from postprocess.registry import ANALYSES
 
 class UsageError(Exception):
     pass
+
+
+class UndefinedScalarWarning(UserWarning):
+    """A scalar the analysis cannot define for this input; it is left out of the JSON."""
 
 
 class _Parser(argparse.ArgumentParser):
@@ -126,6 +132,7 @@ def _analyse(args):
     params = {p.name: getattr(args, p.name) for p in cls.params}
     options = {p.name: getattr(args, p.name) for p in cls.input_params}
     analysis = cls(**params)
+    _check_output_folders(args)
     inputs = cls.open_inputs(args.files, options, params)
     frames = _Frames(inputs) if isinstance(inputs, Trajectory) else None
     if frames is None:
@@ -133,6 +140,10 @@ def _analyse(args):
     else:
         _guarded(frames, lambda: analysis.run(frames))
     results = analysis.results
+    undefined = analysis.undefined_scalars()
+    for name, reason in undefined.items():    # JSON gets no null, no NaN: the reason instead
+        warnings.warn(UndefinedScalarWarning(f"{args.command}: {name} is left out: {reason}"), stacklevel=2)
+    results = {k: v for k, v in results.items() if k not in undefined}
     plot = (lambda path: analysis.plot(path, frames.last if frames else None)) if cls.has_plot else None
     _write(args, results, cls.csv_columns, analysis.csv_rows(), plot)
     print(analysis.report())
@@ -191,6 +202,14 @@ def _guarded(frames: _Frames, work):
             raise
         message = exc.args[0] if exc.args else str(exc)
         raise DumpFormatError(f"{frames.where}: {message}") from None
+
+
+def _check_output_folders(args):
+    """Before any file is read: every output's folder exists."""
+    for name in ("json", "csv", "plot"):
+        path = getattr(args, name, None)
+        if path is not None and not path.parent.is_dir():
+            raise DumpFormatError(f"{path}: its folder does not exist")
 
 
 def _write(args, results, header, rows, plot):

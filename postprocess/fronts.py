@@ -192,6 +192,20 @@ class Fronts(Analysis):
 
         deposit_map(last_frame, self.across_axis, self.along_axis, path)
 
+    def why_undefined(self, name: str) -> str:
+        r = self.results
+        if name == "wavelength":
+            return "the last frame's front line has too few strips for a spectrum"
+        if name in ("circulation_left", "circulation_right", "rear_speed", "centroid_speed"):
+            if "velocity_field" not in r:
+                return f"the dump has no v{self.across_axis} and v{self.along_axis} columns"
+            return "the velocity field has no cell on that side of the axis of motion"
+        if name in ("growth_rate", "growth_r2"):
+            return f"too few frames ({r['growth_fit']['points']}) for the amplitude's growth fit"
+        if name in ("head_fit_slope", "head_fit_r2"):
+            return f"the last frame has {r['head_count']} heads; a line needs 2"
+        return super().why_undefined(name)
+
     def _prepare(self):
         self._frames = []
 

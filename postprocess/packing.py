@@ -242,6 +242,21 @@ class Packing(Analysis):
                 result["basal_omega"] = float(magnitude.mean())
         self._frames.append(result)
 
+    def why_undefined(self, name: str) -> str:
+        r = self.results
+        if name == "mean_compactness":
+            return "the last frame has no bounded radical-tessellation cell"
+        if r.get("threshold") is None:
+            return "all particles have the same radius: no small species, no basal layer"
+        if name in ("h_layer", "h_layer_over_ds"):
+            return "the deposit's main body has zero length" if not r["deposit_length"] > 0 else \
+                "no basal cell is bounded, so no measured compactness"
+        if name == "basal_compactness":
+            return "no basal cell is bounded, so no measured compactness"
+        if name == "basal_omega":
+            return "the dump has no omega columns, or the basal layer is empty"
+        return super().why_undefined(name)
+
     def _conclude(self):
         last = dict(self._frames[-1])
         last["series"] = [{k: f.get(k) for k in ("timestep", "mean_compactness", "h_layer", "basal_omega")}

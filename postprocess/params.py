@@ -52,3 +52,6 @@ FRONT_PERCENTILE = Param("front_percentile", 99.0, "percentile of the flow coord
 REAR_PERCENTILE = Param("rear_percentile", 1.0, "percentile of the flow coordinate taken as the rear")
 THRESHOLD = Param("threshold", None, "radius splitting small from large (default: the middle of the "
                   "widest gap in the sorted radii)")
+ALLOW_WRAPPED = Param("allow_wrapped", False, "along a periodic axis with neither unwrapped positions nor "
+                      "image flags in the dump, compare wrapped positions (with a warning) instead of "
+                      "refusing", parse=None)

@@ -1,8 +1,9 @@
-"""Per-particle helpers shared by the analyses: dimension, masses, frames matched by id."""
+"""Per-particle helpers shared by the analyses: dimension, masses, frames matched by id, unwrapping."""
 
 from __future__ import annotations
 
 import math
+import warnings
 
 import numpy as np
 
@@ -50,3 +51,24 @@ def common_atoms(first_ids, last_ids, first_count: int, last_count: int) -> tupl
         return np.ones(first_count, bool), np.ones(last_count, bool)
     common = np.intersect1d(first_ids, last_ids)
     return np.isin(first_ids, common), np.isin(last_ids, common)
+
+
+class WrappedPositionsWarning(UserWarning):
+    """Wrapped positions along a periodic axis are compared between frames, as the caller allowed."""
+
+
+def unwrapped_positions(frame, axis: str, allow_wrapped: bool, warned: set, who: str) -> np.ndarray:
+    """``frame.unwrapped(axis)``; with ``allow_wrapped``, the wrapped positions where the dump has
+    nothing to unwrap by, warning once per axis (``warned`` holds the axes warned about)."""
+    from postprocess.io.dump_frame import WrappedCoordinatesError
+
+    try:
+        return frame.unwrapped(axis)
+    except WrappedCoordinatesError as exc:
+        if not allow_wrapped:
+            raise
+        if axis not in warned:
+            warned.add(axis)
+            warnings.warn(WrappedPositionsWarning(f"{who}: {exc}; comparing wrapped positions as asked"),
+                          stacklevel=3)
+        return frame[axis]

@@ -31,9 +31,9 @@ import numpy as np
 
 from postprocess.analysis import Analysis, AtomSetWarning, Param
 from postprocess.deposit import main_body
-from postprocess.params import (AXES, BODY_GAP, FRONT_PERCENTILE, REAR_PERCENTILE, axis, check_body_gap,
-                                check_percentiles)
-from postprocess.particles import common_atoms, frame_dimension, particle_masses
+from postprocess.params import (ALLOW_WRAPPED, AXES, BODY_GAP, FRONT_PERCENTILE, REAR_PERCENTILE, axis,
+                                check_body_gap, check_percentiles)
+from postprocess.particles import common_atoms, frame_dimension, particle_masses, unwrapped_positions
 
 
 class Runout(Analysis):
@@ -59,6 +59,7 @@ class Runout(Analysis):
         Param("frames", (0, -1), "indices (among frames with atoms) of the two compared frames",
               parse=int, nargs=2, metavar=("FIRST", "LAST")),
         BODY_GAP,
+        ALLOW_WRAPPED,
     )
     scalars = ("mu_global", "H_cm", "L_cm", "mu_body", "H_cm_body", "L_cm_body", "body_count",
                "runaway_count", "front", "deposit_length", "stop_time", "atoms_first", "atoms_last",
@@ -96,6 +97,7 @@ class Runout(Analysis):
         # particle snapshots of the two compared frames
         self._picked = {}
         self._recent = deque(maxlen=max([1] + [-k for k in self.frames if k < 0]))
+        self._warned = set()    # axes whose wrapped positions were allowed, warned about once
 
     def _snapshot(self, frame, m, x, h):
         """Keep what the compared frames need: ids, masses, positions, radii."""
@@ -103,6 +105,7 @@ class Runout(Analysis):
         has_radius = "radius" in frame
         snap = {"timestep": frame.timestep, "natoms": frame.natoms,
                 "id": frame["id"] if "id" in frame else None, "m": m, "x": x, "h": h,
+                # the main body is found within the last frame: wrapped positions serve
                 "points": np.column_stack([frame[a] for a in AXES if a in frame]) if has_radius else None,
                 "radius": frame["radius"] if has_radius else None}
         for k in self.frames:
@@ -114,7 +117,7 @@ class Runout(Analysis):
         if self._vertical is None:
             self._vertical = "y" if frame_dimension(frame) == 2 else "z"
         m = particle_masses(frame, self.density)
-        x, h = frame[self.flow_axis], frame[self._vertical]
+        x, h = self._position(frame, self.flow_axis), self._position(frame, self._vertical)
         ek = 0.0
         velocities = [c for c in ("vx", "vy", "vz") if c in frame]
         if velocities:
@@ -125,12 +128,21 @@ class Runout(Analysis):
         self._rows.append((frame.timestep, time, float(front), float(rear), ek,
                            float(np.sum(m * self.g * (h - self.base_level)))))
 
+    def _position(self, frame, axis_name):
+        """Positions that do not jump at a periodic boundary (postprocess/io/dump_frame.py)."""
+        return unwrapped_positions(frame, axis_name, self.allow_wrapped, self._warned, "runout")
+
     def _conclude(self):
         rows = np.array(self._rows)
+        if len(rows) < 2:
+            raise ValueError(f"runout compares two frames; the input has {len(rows)} frame with atoms")
         for index in self.frames:
             if not -len(rows) <= index < len(rows):
                 raise ValueError(f"frame index {index} is out of range for {len(rows)} frames with atoms")
         first, last = self._pick(self.frames[0]), self._pick(self.frames[1])
+        if first["timestep"] == last["timestep"]:
+            raise ValueError(f"runout compares frames {self.frames[0]} and {self.frames[1]}, both at step "
+                             f"{first['timestep']}: a run of zero length")
         in_first, in_last = common_atoms(first["id"], last["id"], first["natoms"], last["natoms"])
         compared = int(in_first.sum())
         if compared == 0:
@@ -141,6 +153,10 @@ class Runout(Analysis):
                 f"runout: the atoms changed between the frames at steps {first['timestep']} "
                 f"({first['natoms']} atoms) and {last['timestep']} ({last['natoms']}); H_cm and L_cm "
                 f"use the {compared} present in both, matched by id"), stacklevel=2)
+        for snap, selected in ((first, in_first), (last, in_last)):
+            if not np.sum(snap["m"][selected]) > 0:
+                raise ValueError(f"the compared atoms of the frame at step {snap['timestep']} have zero "
+                                 f"total mass: no centre of mass")
         (x0, h0), (x1, h1) = _centre(first, in_first), _centre(last, in_last)
         h_cm, l_cm = float(abs(h1 - h0)), float(abs(x1 - x0))
         ep_initial = rows[0, 5]
@@ -164,6 +180,22 @@ class Runout(Analysis):
         }
         result.update(self._body_runout(first, last, in_first, in_last))
         return result
+
+    def why_undefined(self, name: str) -> str:
+        r = self.results
+        if name.startswith(("mu_global", "mu_body")) and r.get(name) is not None:
+            part = "H_cm_body" if name == "mu_body" else "H_cm"
+            return ("no runout (L_cm = 0) with a drop: H/L is infinite" if r[part] > 0 else
+                    "the centre of mass did not move (H_cm = L_cm = 0)")
+        if name in ("mu_body", "H_cm_body", "L_cm_body", "body_count", "runaway_count"):
+            if self.body_gap is None:
+                return "no main body asked for (body_gap none)"
+            if r.get("body_count") == 0:
+                return "the main body holds none of the compared atoms"
+            return "the main body needs a radius column in the compared frames"
+        if name == "stop_time":
+            return f"E_k/E_p,i never fell below stop_ratio = {self.stop_ratio:g} after its peak"
+        return super().why_undefined(name)
 
     def _pick(self, k):
         return self._picked[k] if k >= 0 else self._recent[k]

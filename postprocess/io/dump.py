@@ -1,10 +1,13 @@
-"""Streaming reader for LAMMPS dump files: text (plain, .gz, .zst) and binary.
+"""Streaming reader for LAMMPS dump files: text (plain, gzip, bzip2, xz, zstd) and binary.
 
 * One frame is in memory at a time; atom counts may change between frames.
 * Values are float64, rows are sorted by ``id`` when the dump has that column.
 * Text is read in chunks and its numbers go through a native
   ``std::from_chars`` parser (``_native/fastparse.cpp``) straight into a
-  column-major table; binary frames are mapped and transposed by numpy.
+  column-major table, every row checked for the header's number of values;
+  binary frames are mapped and transposed by numpy.
+* Text columns (``element``) are kept as str arrays in ``Frame.text``.
+* An id that repeats within a frame is an error naming it.
 * Each column is a contiguous row of one (ncols, natoms) float64 table.
 * Malformed input raises :class:`DumpFormatError`, naming the file and the
   line (text) or byte offset (binary).
@@ -21,36 +24,51 @@ read in time order by :class:`Trajectory`, whatever order they are given
 in: a shell glob sorts ``dump10000`` before ``dump2500``. Files are ordered
 by the TIMESTEP of their first frame, as OVITO orders wildcard files; two
 frames with the same timestep, or files whose frames overlap in time, are
-an error naming both files.
+an error naming both files, with one exception: a run continued from a
+restart writes its restart step again, so a frame that repeats the step
+before it with the same content (atoms matched by id) is read once, with a
+:class:`RepeatedFrameWarning`; with other content it is an error naming the
+file or files.
 """
 
 from __future__ import annotations
 
+import warnings
 from pathlib import Path
 from typing import Iterator
 
 import numpy as np
 
-from postprocess.io.dump_binary import _binary_frames
+from postprocess.io.dump_binary import _binary_frames, has_magic
 from postprocess.io.dump_binary import first_timestep as _binary_first_timestep
 from postprocess.io.dump_frame import DumpFormatError, Frame
 from postprocess.io.dump_text import _text_frames
 from postprocess.io.dump_text import first_timestep as _text_first_timestep
 
-__all__ = ["DumpFormatError", "Frame", "Trajectory", "first_timestep", "is_binary", "iter_frames",
-           "read_last", "to_universe"]
+__all__ = ["DumpFormatError", "Frame", "RepeatedFrameWarning", "Trajectory", "first_timestep", "is_binary",
+           "iter_frames", "read_last", "same_frame", "to_universe"]
+
+
+class RepeatedFrameWarning(UserWarning):
+    """A frame that repeats the one before it (a restarted run's first step) was read once."""
 
 
 def is_binary(path: str | Path) -> bool:
-    return Path(path).suffix == ".bin"
+    """A binary dump: named ``.bin``, or starting with the DUMPCUSTOM header."""
+    path = Path(path)
+    return path.suffix == ".bin" or has_magic(path)
 
 
-def iter_frames(path: str | Path) -> Iterator[Frame]:
-    """Yield the frames of a dump one at a time (binary for ``.bin``, text otherwise)."""
+def iter_frames(path: str | Path, threads: int | None = None) -> Iterator[Frame]:
+    """Yield the frames of a dump one at a time (binary or text, from its name and first bytes).
+
+    ``threads`` is the text parser's thread count (default
+    ``postprocess.io.fastparse.THREADS``); the frames do not depend on it.
+    """
     path = Path(path)
     if not path.is_file():
         raise DumpFormatError(f"{path}: no such file")
-    return _binary_frames(path) if is_binary(path) else _text_frames(path)
+    return _binary_frames(path) if is_binary(path) else _text_frames(path, threads)
 
 
 def first_timestep(path: str | Path) -> int:
@@ -95,10 +113,30 @@ class Trajectory:
         for path in self.paths:
             self.current = path
             for frame in iter_frames(path):
-                if previous is not None and frame.timestep <= previous:
-                    raise DumpFormatError(_order_message(previous_path, previous, path, frame.timestep))
-                previous, previous_path = frame.timestep, path
+                if previous is not None and frame.timestep <= previous.timestep:
+                    if frame.timestep == previous.timestep and same_frame(frame, previous):
+                        where = str(path) if path == previous_path else f"{previous_path} and {path}"
+                        warnings.warn(RepeatedFrameWarning(
+                            f"{where}: the frame at step {frame.timestep} is written twice with the same "
+                            f"content (a run continued from a restart); read once"), stacklevel=2)
+                        continue
+                    message = _order_message(previous_path, previous.timestep, path, frame.timestep)
+                    if frame.timestep == previous.timestep:
+                        message += " with different content"
+                    raise DumpFormatError(message)
+                previous, previous_path = frame, path
                 yield frame
+
+
+def same_frame(a: Frame, b: Frame) -> bool:
+    """Equal step, box, columns and values (atoms in id order, as the readers give them)."""
+    if a.timestep != b.timestep or a.natoms != b.natoms or list(a.columns) != list(b.columns) \
+            or list(a.text) != list(b.text) or not np.array_equal(a.box, b.box):
+        return False
+    if (a.tilt is None) != (b.tilt is None) or (a.tilt is not None and not np.array_equal(a.tilt, b.tilt)):
+        return False
+    return all(np.array_equal(a.columns[k], b.columns[k], equal_nan=True) for k in a.columns) and \
+        all(np.array_equal(a.text[k], b.text[k]) for k in a.text)
 
 
 def _order_message(first: Path, first_step: int, second: Path, second_step: int) -> str:

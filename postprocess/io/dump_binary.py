@@ -95,11 +95,22 @@ def _binary_frames(path: Path) -> Iterator[Frame]:
             table = _binary_table(data, spans, natoms, size_one)
             boundary = " ".join(BOUNDARY_CODES.get(codes[2 * d], "?") + BOUNDARY_CODES.get(codes[2 * d + 1], "?")
                                 for d in range(3))
-            yield Frame(timestep=step, box=box, columns=_columns_by_id(table, names),
-                        boundary=boundary, tilt=tilt, time=time)
+            try:
+                columns, _ = _columns_by_id(table, names)
+            except ValueError as exc:
+                raise DumpFormatError(f"{path}: byte {start}: frame at step {step}: {exc}") from None
+            yield Frame(timestep=step, box=box, columns=columns, boundary=boundary, tilt=tilt, time=time)
     finally:
         if isinstance(data, mmap.mmap):
             data.close()
+
+
+def has_magic(path: Path) -> bool:
+    """Whether a file starts as ``dump custom ... binary`` writes one (its DUMPCUSTOM header)."""
+    with open(path, "rb") as fh:
+        head = fh.read(8 + len(MAGIC))
+    return len(head) == 8 + len(MAGIC) and struct.unpack_from("<q", head)[0] == -len(MAGIC) \
+        and head[8:] == MAGIC
 
 
 def first_timestep(path: Path) -> int:

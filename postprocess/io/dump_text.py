@@ -1,21 +1,47 @@
-"""Text LAMMPS dumps (plain, .gz, .zst): chunked reading, native number parsing."""
+"""Text LAMMPS dumps (plain, gzip, bzip2, xz, zstd): chunked reading, row-checked native parsing.
+
+The compression is found from the file's first bytes, whatever its suffix.
+Each frame's rows are parsed and checked by the native parser
+(``_native/fastparse.cpp``): every row must hold exactly the ATOMS header's
+number of values, and the first row that does not is reported by its line.
+
+Text columns: a column whose values are not all numbers (``element``, or
+``type`` under ``dump_modify types labels``) is kept as a str array in
+``Frame.text``, unless it is one of the keywords LAMMPS always writes as
+numbers (``dump_frame.NUMERIC_KEYWORDS``: id, coordinates, image flags,
+velocities, ...), where a non-number is a malformed row. Which columns are
+text is fixed by a file's first frame with atoms; a column that is numeric
+in one frame and text in another is an error naming it.
+"""
 
 from __future__ import annotations
 
+import bz2
 import gzip
+import lzma
 from pathlib import Path
 from typing import Iterator
 
 import numpy as np
 
-from postprocess.io.fastparse import ParseError, parse_into, parse_lines
-from postprocess.io.dump_frame import DumpFormatError, Frame, _columns_by_id
+from postprocess.io import fastparse
+from postprocess.io.dump_frame import NUMERIC_KEYWORDS, DumpFormatError, Frame, _columns_by_id, printable
 
 CHUNK = 1 << 22    # bytes read per refill
 
+# first bytes of the compressed formats, and how to open each
+_MAGIC = ((b"\x1f\x8b", "gzip"), (b"BZh", "bzip2"), (b"\xfd7zXZ\x00", "xz"), (b"\x28\xb5\x2f\xfd", "zstd"))
+
+
+def compression(path: Path) -> str | None:
+    """The compression of a file, from its first bytes: gzip, bzip2, xz, zstd or None."""
+    with open(path, "rb") as fh:
+        head = fh.read(6)
+    return next((name for magic, name in _MAGIC if head.startswith(magic)), None)
+
 
 class _ByteSource:
-    """Bytes of a text dump, read in chunks, with line and number access."""
+    """Bytes of a text dump, read in chunks, with line and frame access."""
 
     def __init__(self, path: Path):
         self.path = path
@@ -23,16 +49,20 @@ class _ByteSource:
         self.pos = 0
         self.lineno = 0
         self.eof = False
-        if path.suffix == ".gz":
-            self._file = None
+        self.compression = compression(path)
+        self._file = None
+        if self.compression == "gzip":
             self._stream = gzip.open(path, "rb")
-        elif path.suffix == ".zst":
+        elif self.compression == "bzip2":
+            self._stream = bz2.open(path, "rb")
+        elif self.compression == "xz":
+            self._stream = lzma.open(path, "rb")
+        elif self.compression == "zstd":
             import zstandard
 
             self._file = open(path, "rb")
             self._stream = zstandard.ZstdDecompressor().stream_reader(self._file)
         else:
-            self._file = None
             self._stream = open(path, "rb")
 
     def close(self):
@@ -40,7 +70,7 @@ class _ByteSource:
             if handle is not None:
                 handle.close()
 
-    def _refill(self) -> bool:
+    def refill(self) -> bool:
         if self.eof:
             return False
         if self.pos > 0:    # drop what the frames before have consumed
@@ -48,8 +78,9 @@ class _ByteSource:
             self.pos = 0
         try:
             data = self._stream.read(CHUNK)
-        except (OSError, EOFError, ValueError) as exc:
-            raise DumpFormatError(f"{self.path}: cannot decompress ({exc})") from None
+        except Exception as exc:    # OSError, EOFError, lzma.LZMAError, zstandard.ZstdError
+            raise DumpFormatError(f"{self.path}: cannot decompress its {self.compression} data "
+                                  f"({type(exc).__name__}: {exc})") from None
         if not data:
             self.eof = True
             return False
@@ -65,7 +96,7 @@ class _ByteSource:
                 self.pos = end + 1
                 self.lineno += 1
                 return line
-            if not self._refill():
+            if not self.refill():
                 if self.pos >= len(self.buf):
                     return None
                 line = bytes(self.buf[self.pos:])
@@ -73,60 +104,55 @@ class _ByteSource:
                 self.lineno += 1
                 return line
 
-    def read_table(self, nrows: int, ncols: int) -> tuple[np.ndarray, int]:
-        """A (ncols, nrows) table of the next nrows*ncols numbers, and how many were found."""
-        table = np.empty((ncols, nrows), dtype=np.float64)
-        # the usual case: the whole frame in the buffer, parsed on two threads;
-        # refill while the buffer is shorter than the frame looks (from its first line)
-        if nrows:
-            first = self.buf.find(b"\n", self.pos)
-            line_bytes = (first - self.pos + 1) if first >= 0 else len(self.buf) - self.pos + 1
-            expected = int(1.5 * line_bytes * nrows) + 64
-            while True:
-                end = parse_lines(self.buf, self.pos, table)
-                # a last row that runs to the end of the buffer may be cut there: accept
-                # it only at the end of the file, else read on and parse the frame again
-                if end is not None and end == len(self.buf) and not self.eof and self._refill():
-                    continue
-                if end is not None:
-                    self.lineno += self.buf.count(b"\n", self.pos, end)
-                    self.pos = end
-                    return table, nrows * ncols
-                if len(self.buf) - self.pos >= expected or not self._refill():
-                    break
-        want, have = nrows * ncols, 0
-        while have < want:
-            have += self._parse(table, have, want - have, hold_back_cut=not self.eof)
-            if have == want:
-                break
-            if not self._refill():    # the end: parse what was held back
-                have += self._parse(table, have, want - have, hold_back_cut=False)
-                break
-        return table, have
+    def head(self, n: int = 8) -> bytes:
+        """The first bytes of the (decompressed) content, for a message about what the file is."""
+        while len(self.buf) < n and self.refill():
+            pass
+        return bytes(self.buf[:n])
 
-    def _parse(self, table: np.ndarray, first: int, want: int, hold_back_cut: bool) -> int:
-        stop = len(self.buf)
-        try:
-            n, end = parse_into(self.buf, self.pos, stop, table, first, want)
-        except ParseError as exc:
-            tail = bytes(self.buf[exc.offset:])
-            if hold_back_cut and not tail.split(maxsplit=1)[1:]:
-                # a number cut by the end of the chunk ("-", "1.5e"): stop before it
-                n, end = parse_into(self.buf, self.pos, exc.offset, table, first, want)
-            else:
-                bad = tail.split()[0][:40].decode(errors="replace")
-                line = self.lineno + self.buf.count(b"\n", self.pos, exc.offset) + 1
-                raise DumpFormatError(f"{self.path}:{line}: '{bad}' is not a number") from None
-        else:
-            # a number that touches the end of a chunk may continue in the next one;
-            # its slot in the table is parsed again after the refill
-            if hold_back_cut and n and end >= stop and self.buf[stop - 1] not in b" \t\n\r":
-                n -= 1
-                while end > self.pos and self.buf[end - 1] not in b" \t\n\r":
-                    end -= 1
-        self.lineno += self.buf.count(b"\n", self.pos, end)
+    def frame_rows(self, nrows: int, ncols: int, text: np.ndarray, threads: int | None = None):
+        """Parse the next ``nrows`` rows of ``ncols`` values.
+
+        Returns ``(table, end)`` with the buffer still holding the rows up to
+        ``end``, or ``(fault, None)`` where ``fault`` is the first faulty
+        row; raises :class:`EOFError` (lines found) when the file ends first.
+        """
+        table = np.empty((ncols, nrows), dtype=np.float64)
+        first = self.buf.find(b"\n", self.pos)
+        line_bytes = (first - self.pos + 1) if first >= 0 else 64
+        wanted = int(1.05 * line_bytes * nrows) + 64
+        while len(self.buf) - self.pos < wanted and self.refill():
+            pass
+        while True:
+            try:
+                end = fastparse.parse_frame(self.buf, self.pos, table, text, self.eof, threads)
+            except fastparse.NeedMore as more:
+                if self.eof:
+                    raise EOFError(more.lines) from None
+                have = len(self.buf) - self.pos
+                wanted = have + int(1.1 * have / max(more.lines, 1) * (nrows - more.lines)) + 64
+                while len(self.buf) - self.pos < wanted and self.refill():
+                    pass
+                continue
+            if isinstance(end, fastparse.RowFault):
+                return end, None
+            return table, end
+
+    def text_values(self, end: int, nrows: int, columns: list[int]) -> dict[int, np.ndarray]:
+        """The str values of the given columns in the rows from the cursor to ``end``."""
+        rows = [line.split() for line in bytes(self.buf[self.pos:end]).split(b"\n", nrows)[:nrows]]
+        return {k: np.array([row[k].decode(errors="backslashreplace") for row in rows]) for k in columns}
+
+    def advance(self, end: int, lines: int) -> None:
+        """Move the cursor past a parsed frame of ``lines`` rows ending at ``end``."""
+        self.lineno += lines
         self.pos = end
-        return n
+
+    def line_at(self, offset: int) -> bytes:
+        """The whole line of the buffer that holds byte ``offset``."""
+        start = self.buf.rfind(b"\n", 0, offset) + 1
+        stop = self.buf.find(b"\n", offset)
+        return bytes(self.buf[start:stop if stop >= 0 else len(self.buf)])
 
 
 def _line(source: _ByteSource) -> bytes:
@@ -142,19 +168,45 @@ def _ints(source: _ByteSource, what: str) -> list[int]:
         return [int(w) for w in text.split()]
     except ValueError:
         raise DumpFormatError(f"{source.path}:{source.lineno}: expected {what}, found "
-                              f"'{text.decode(errors='replace').strip()}'") from None
+                              f"'{printable(text.strip())}'") from None
 
 
 def _expect(source: _ByteSource, prefix: bytes) -> bytes:
     line = _line(source)
     if not line.startswith(prefix):
-        raise DumpFormatError(f"{source.path}:{source.lineno}: expected '{prefix.decode(errors='replace')}', "
-                              f"found '{line.decode(errors='replace').strip()}'")
+        raise DumpFormatError(f"{source.path}:{source.lineno}: expected '{prefix.decode()}', "
+                              f"found '{printable(line.strip())}'")
     return line
 
 
-def _text_frames(path: Path) -> Iterator[Frame]:
+def _not_a_dump(source: _ByteSource, found: bytes) -> DumpFormatError:
+    """What the file is instead, in one printable line: its first bytes when they are not text."""
+    inside = f" ({source.compression} data)" if source.compression else ""
+    head = source.head()
+    if any(b < 9 or 13 < b < 32 or b > 126 for b in head):
+        return DumpFormatError(f"{source.path}: not a LAMMPS text dump{inside}; starts with bytes "
+                               f"{' '.join(f'{b:02x}' for b in head)}")
+    return DumpFormatError(f"{source.path}:{source.lineno}: expected 'ITEM: TIMESTEP'{inside}, found "
+                           f"'{printable(found.strip())}'")
+
+
+class _ColumnKinds:
+    """Which columns of a file are text, fixed by its first frame with atoms."""
+
+    def __init__(self):
+        self.names: list[str] | None = None
+        self.text: set[int] = set()
+
+    def mask(self, names: list[str]) -> np.ndarray:
+        if self.names is not None and names != self.names:
+            self.names, self.text = None, set()    # new columns: decided afresh
+        return np.array([k in self.text for k in range(len(names))], dtype=np.uint8)
+
+
+def _text_frames(path: Path, threads: int | None = None) -> Iterator[Frame]:
     source = _ByteSource(path)
+    kinds = _ColumnKinds()
+    previous = None    # (step, natoms) of the frame before
     try:
         frames = 0
         while True:
@@ -178,8 +230,9 @@ def _text_frames(path: Path) -> Iterator[Frame]:
                     raise DumpFormatError(f"{path}:{source.lineno}: bad time value") from None
                 head = _line(source)
             if not head.startswith(b"ITEM: TIMESTEP"):
-                raise DumpFormatError(f"{path}:{source.lineno}: expected 'ITEM: TIMESTEP', found "
-                                      f"'{head.decode(errors='replace').strip()}'")
+                if frames == 0 and source.lineno <= 1:
+                    raise _not_a_dump(source, head)
+                raise DumpFormatError(_after_frame_message(path, source.lineno, head, frames, previous))
             step = _ints(source, "a timestep")
             if len(step) != 1:
                 raise DumpFormatError(f"{path}:{source.lineno}: expected one timestep value")
@@ -201,50 +254,106 @@ def _text_frames(path: Path) -> Iterator[Frame]:
                     bounds = None
                 if bounds is None or len(bounds[-1]) != (3 if triclinic else 2):
                     raise DumpFormatError(f"{path}:{source.lineno}: bad box bounds line "
-                                          f"'{line.decode(errors='replace').strip()}'")
+                                          f"'{printable(line.strip())}'")
             bounds = np.array(bounds)
-            names = [w.decode(errors="replace") for w in _expect(source, b"ITEM: ATOMS").split()[2:]]
+            names = [w.decode(errors="backslashreplace") for w in _expect(source, b"ITEM: ATOMS").split()[2:]]
             if not names:
                 raise DumpFormatError(f"{path}:{source.lineno}: 'ITEM: ATOMS' names no columns")
-            first_line = source.lineno + 1
-            table, found = source.read_table(natoms, len(names))
-            if found != natoms * len(names):
-                raise DumpFormatError(f"{path}:{first_line}: frame at step {step[0]} has "
-                                      f"{found} values, expected {natoms} x {len(names)} "
-                                      f"(truncated file?)")
-            if natoms:    # an empty frame's ATOMS line was its last: nothing trails it
-                _check_row_ends(source, path, step[0])
+            numeric, text = _read_rows(source, kinds, names, natoms, step[0], threads)
             frames += 1
-            yield Frame(timestep=step[0], box=bounds[:, :2], columns=_columns_by_id(table, names),
+            previous = (step[0], natoms)
+            yield Frame(timestep=step[0], box=bounds[:, :2], columns=numeric, text=text,
                         boundary=" ".join(w.decode(errors="replace") for w in (words[3:] if triclinic else words)),
                         tilt=bounds[:, 2].copy() if triclinic else None, time=time)
     finally:
         source.close()
 
 
+def _read_rows(source: _ByteSource, kinds: _ColumnKinds, names: list[str], natoms: int, step: int,
+               threads: int | None):
+    """A frame's numeric and text columns, sorted by id; errors name the first bad row's line."""
+    path, first_line = source.path, source.lineno + 1
+    mask = kinds.mask(names)
+    decided = kinds.names is not None
+    while True:
+        try:
+            table, end = source.frame_rows(natoms, len(names), mask, threads)
+        except EOFError as exc:
+            raise DumpFormatError(f"{path}:{first_line + exc.args[0]}: file ends inside the frame at "
+                                  f"step {step}, after {exc.args[0]} of its {natoms} rows") from None
+        if end is not None:
+            break
+        fault, line = table, first_line + table.row
+        row = source.line_at(fault.offset)
+        if row.startswith(b"ITEM:"):
+            raise DumpFormatError(f"{path}:{line}: the frame at step {step} has {fault.row} rows, "
+                                  f"its NUMBER OF ATOMS says {natoms}")
+        if fault.kind != fastparse.NOT_A_NUMBER:
+            raise DumpFormatError(f"{path}:{line}: row has {len(row.split())} values, the ATOMS "
+                                  f"header names {len(names)} ({' '.join(names)}); frame at step {step}")
+        value = printable(source.buf[fault.offset:].split(maxsplit=1)[0], limit=40)
+        name = names[fault.column]
+        if name in NUMERIC_KEYWORDS:
+            raise DumpFormatError(f"{path}:{line}: '{value}' is not a number (column '{name}'); "
+                                  f"frame at step {step}")
+        if decided:
+            raise DumpFormatError(f"{path}:{line}: column '{name}' holds numbers in the frames before "
+                                  f"and text ('{value}') in the frame at step {step}")
+        mask[fault.column] = 1    # a text column: parse the frame again without it
+    columns = np.flatnonzero(mask).tolist()
+    text = source.text_values(end, natoms, columns) if natoms and columns else {}
+    if natoms:
+        if kinds.names is None:
+            kinds.names, kinds.text = names, set(text)
+        else:
+            for k, values in text.items():
+                if _all_numbers(values):
+                    raise DumpFormatError(f"{path}:{first_line}: column '{names[k]}' holds text in "
+                                          f"the frames before and numbers in the frame at step {step}")
+    source.advance(end, natoms)
+    try:
+        return _columns_by_id(table, names, text)
+    except ValueError as exc:
+        raise DumpFormatError(f"{path}:{first_line}: frame at step {step}: {exc}") from None
+
+
+def _all_numbers(values: np.ndarray) -> bool:
+    try:
+        values.astype(np.float64)
+    except ValueError:
+        return False
+    return True
+
+
+def _after_frame_message(path: Path, lineno: int, found: bytes, frames: int, previous) -> str:
+    """The next frame should start here; say when the line looks like a surplus row."""
+    message = f"{path}:{lineno}: expected 'ITEM: TIMESTEP', found '{printable(found.strip())}'"
+    if previous is not None and found.split()[:1] and not found.startswith(b"ITEM"):
+        step, natoms = previous
+        message += f" (the frame at step {step} has more rows than its NUMBER OF ATOMS, {natoms})"
+    return message
+
+
 def first_timestep(path: Path) -> int:
     """The TIMESTEP of a text dump's first frame, reading only its first lines."""
     source = _ByteSource(path)
     try:
+        first = None
         for count in range(8):    # UNITS and TIME items may come first
             line = source.readline()
             if line is None:
                 if count == 0:
                     raise DumpFormatError(f"{path}: empty file, no frames")
                 break
+            first = line if first is None else first
             if line.startswith(b"ITEM: TIMESTEP"):
                 step = _ints(source, "a timestep")
                 if len(step) == 1:
                     return step[0]
                 break
+        error = _not_a_dump(source, first or b"")
+        if "starts with bytes" in str(error):
+            raise error
         raise DumpFormatError(f"{path}: no 'ITEM: TIMESTEP' at its start; not a LAMMPS text dump")
     finally:
         source.close()
-
-
-def _check_row_ends(source: _ByteSource, path: Path, step: int) -> None:
-    """After the last number of a frame only spaces may remain on its line."""
-    rest = source.readline()
-    if rest is not None and rest.strip():
-        raise DumpFormatError(f"{path}:{source.lineno}: frame at step {step} has more values "
-                              f"than its atom count and columns allow")

@@ -10,6 +10,7 @@ import json
 import pytest
 
 from postprocess.cli import main
+from postprocess.registry import ANALYSES as ANALYSES_BY_NAME
 
 COLUMNS = "id type radius x y z vx vy vz"
 
@@ -40,29 +41,33 @@ ANALYSES = {
     "impact": ["--dump", "--columns", "vx,vy,vz", "--normal", "1", "0", "0", "--dt", "1"],
 }
 
+NO_SPECTRUM = "the last frame's front line has too few strips for a spectrum"
 NO_SURFACE = "frame at step 0: fewer than two free-surface particles: no surface angle"
 
-# (analysis, case) -> ("ok", {result key: value}), or ("exit 2", the one line after the file
-# name), or ("exit 2 starting", how that line starts)
+# (analysis, case) -> ("ok", {result key: value, or for a scalar left out of the JSON the reason its
+# warning gives}), or ("exit 2", the one line after the file name), or ("exit 2 starting", how that
+# line starts)
 EXPECTED = {
     ("runout", "empty"): ("exit 2", "Runout: no frames to analyse (1 frame holds no atoms)"),
     ("runout", "one"): ("ok", {"H_cm": 1.0, "L_cm": 1.0, "mu_global": 1.0, "body_count": 1,
                                "runaway_count": 0}),
-    ("runout", "same"): ("ok", {"H_cm": 0.0, "L_cm": 0.0, "mu_global": None}),
+    ("runout", "same"): ("ok", {"H_cm": 0.0, "L_cm": 0.0,
+                                "mu_global": "the centre of mass did not move (H_cm = L_cm = 0)"}),
     ("segregation", "empty"): ("exit 2", "Segregation: no frames to analyse (1 frame holds no atoms)"),
     ("segregation", "one"): ("exit 2", "frame at step 0: all particles have the same radius: "
                                        "no small and large classes"),
     # concentric discs: each species symmetric about the mid-depth, G = 0 exactly
     ("segregation", "same"): ("ok", {"gini_small": 0.0, "gini_large": 0.0}),
     ("packing", "empty"): ("exit 2", "Packing: no frames to analyse (1 frame holds no atoms)"),
-    ("packing", "one"): ("ok", {"mean_compactness": None, "bounded_cells": 0}),
+    ("packing", "one"): ("ok", {"mean_compactness": "the last frame has no bounded radical-tessellation cell",
+                                "bounded_cells": 0}),
     # qhull's own words follow (its first line, which scipy's qhull version may word otherwise)
     ("packing", "same"): ("exit 2 starting", "frame at step 0: the radical tessellation failed; are the "
                                              "positions degenerate (all on a line or plane, or "
                                              "coincident)? qhull says: QH"),
     ("fronts", "empty"): ("exit 2", "Fronts: no frames to analyse (1 frame holds no atoms)"),
-    ("fronts", "one"): ("ok", {"head_count": 0, "wavelength": None}),
-    ("fronts", "same"): ("ok", {"head_count": 0, "wavelength": None}),
+    ("fronts", "one"): ("ok", {"head_count": 0, "wavelength": NO_SPECTRUM}),
+    ("fronts", "same"): ("ok", {"head_count": 0, "wavelength": NO_SPECTRUM}),
     ("avalanches", "empty"): ("exit 2", "Avalanches: no frames to analyse (1 frame holds no atoms)"),
     ("avalanches", "one"): ("exit 2", NO_SURFACE),
     ("avalanches", "same"): ("exit 2", NO_SURFACE),
@@ -93,4 +98,10 @@ def test_each_analysis_on_degenerate_frames(tmp_path, capsys, analysis, case):
     if analysis == "impact":
         result = result["obstacles"][path.stem]
     for key, value in expected.items():
+        if isinstance(value, str):    # undefined here: no null in the JSON, a warning saying why
+            assert key not in result
+            assert f"postprocess: warning: {analysis}: {key} is left out: {value}" in err.splitlines()
+            continue
         assert result[key] == (pytest.approx(value, abs=1e-12) if isinstance(value, float) else value), key
+    assert not [k for k in ANALYSES_BY_NAME[analysis].scalars if result.get(k, 0) is None], \
+        "a null scalar in the JSON"

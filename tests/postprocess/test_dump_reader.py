@@ -156,15 +156,15 @@ def test_universe_adapter_refuses_changing_counts(tmp_path):
 
 BAD_TEXT = [
     ("truncated frame", frame_text(0, [(1, 1, 0.1, 0.2), (2, 1, 0.3, 0.4)]).rsplit("\n", 2)[0] + "\n",
-     r"cut.txt:10: frame at step 0 has 4 values, expected 2 x 4 \(truncated file\?\)"),
-    ("non-numeric field", frame_text(0, [(1, 1, "abc", 0.2)]), r"cut.txt:10: 'abc' is not a number"),
+     r"cut.txt:11: file ends inside the frame at step 0, after 1 of its 2 rows"),
+    ("non-numeric field", frame_text(0, [(1, 1, "abc", 0.2)]), r"cut.txt:10: 'abc' is not a number \(column 'x'\)"),
     ("ends in header", "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n", r"cut.txt:4: file ends inside a frame"),
     ("not a dump", "LAMMPS (22 Jul 2025)\n", r"cut.txt:1: expected 'ITEM: TIMESTEP'"),
     ("empty file", "", r"cut.txt: empty file, no frames"),
     ("bad atom count", frame_text(0, [(1, 1, 0.1, 0.2)]).replace("\n1\nITEM: BOX", "\nmany\nITEM: BOX"),
      r"cut.txt:4: expected the number of atoms, found 'many'"),
     ("extra values", frame_text(0, [(1, 1, 0.1, 0.2, 7)]),
-     r"cut.txt:10: frame at step 0 has more values than its atom count and columns allow"),
+     r"cut.txt:10: row has 5 values, the ATOMS header names 4 \(id type x y\); frame at step 0"),
     ("bad box", frame_text(0, [(1, 1, 0.1, 0.2)]).replace("0 2\n", "0 two\n"),
      r"cut.txt:7: bad box bounds line '0 two'"),
 ]

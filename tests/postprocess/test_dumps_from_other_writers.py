@@ -150,9 +150,12 @@ def test_runout_on_a_pour_compares_the_atoms_present_in_both_frames(pour, tmp_pa
     assert result["L_cm"] == pytest.approx(abs(centre(last, "x") - centre(first, "x")), rel=1e-12)
     assert result["H_cm"] == pytest.approx(abs(centre(last, "z") - centre(first, "z")), rel=1e-12)
     assert result["body_count"] + result["runaway_count"] == len(common)
-    assert err.strip() == (f"postprocess: warning: runout: the atoms changed between the frames at steps "
-                           f"250 ({first.natoms} atoms) and 2500 ({last.natoms}); H_cm and L_cm use the "
-                           f"{len(common)} present in both, matched by id")
+    assert err.strip().splitlines() == [
+        f"postprocess: warning: runout: the atoms changed between the frames at steps "
+        f"250 ({first.natoms} atoms) and 2500 ({last.natoms}); H_cm and L_cm use the "
+        f"{len(common)} present in both, matched by id",
+        "postprocess: warning: runout: stop_time is left out: E_k/E_p,i never fell below stop_ratio = "
+        "0.0001 after its peak"]
 
 
 def test_frames_with_no_atom_in_common_exit_2(tmp_path, capsys):

@@ -45,8 +45,9 @@ def test_kinetic_energy_ratio_and_stop_time():
 
 def test_front_and_deposit_length_use_percentiles():
     x = np.arange(101.0)
-    f = frame(0, x=x, y=np.ones(101), z=np.zeros(101), mass=np.ones(101))
-    res = Runout(front_percentile=99, rear_percentile=1).run([f]).results
+    start = frame(0, x=np.zeros(101), y=np.ones(101), z=np.zeros(101), mass=np.ones(101))
+    f = frame(10, x=x, y=np.ones(101), z=np.zeros(101), mass=np.ones(101))
+    res = Runout(front_percentile=99, rear_percentile=1).run([start, f]).results
     assert res.front == pytest.approx(99.0)
     assert res.deposit_length == pytest.approx(98.0)
 

@@ -16,7 +16,7 @@ def dump_text(frames, columns="id type x y z vx vy radius"):
     out = []
     for step, rows in frames:
         out += ["ITEM: TIMESTEP", str(step), "ITEM: NUMBER OF ATOMS", str(len(rows)),
-                "ITEM: BOX BOUNDS pp pp pp", "0 10", "0 10", "-0.5 0.5", f"ITEM: ATOMS {columns}"]
+                "ITEM: BOX BOUNDS ff ff ff", "0 10", "0 10", "-0.5 0.5", f"ITEM: ATOMS {columns}"]
         out += [" ".join(str(v) for v in row) for row in rows]
     return "\n".join(out) + "\n"
 
@@ -106,7 +106,7 @@ def bad_cases(tmp):
     n = ["--normal", "1", "0", "0"]
     return [
         ("missing file", ["runout", str(tmp / "nothere.txt")] + out, "nothere.txt: no such file"),
-        ("truncated frame", ["runout", str(truncated)] + out, "truncated.txt:10: frame at step 0 has"),
+        ("truncated frame", ["runout", str(truncated)] + out, "truncated.txt:11: row has 2 values, the ATOMS header names 8"),
         ("non-numeric field", ["runout", str(nonnum)] + out, "nonnum.txt:10: 'x1' is not a number"),
         ("empty file", ["info", str(empty)], "empty.txt: empty file, no frames"),
         ("missing column", ["segregation", str(noradius)] + out,
