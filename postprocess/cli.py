@@ -154,13 +154,15 @@ def _info(args):
     count = empty = 0
     atoms, steps, times = [], [], []
     columns: list[str] = []
+    text_columns: list[str] = []
     for frame in frames:
         count += 1
         empty += frame.natoms == 0
         atoms.append(frame.natoms)
         steps.append(frame.timestep)
         times.append(frame.time)
-        columns = columns or list(frame.columns)
+        if count == 1 or (frame.natoms and empty == count - 1):    # the first frame with atoms decides
+            columns, text_columns = list(frame.columns), list(frame.text)
     timed = all(t is not None for t in times)
     summary = {
         "files": [str(p) for p in frames.paths],
@@ -169,6 +171,7 @@ def _info(args):
         "atoms_min": min(atoms),
         "atoms_max": max(atoms),
         "columns": columns,
+        "text_columns": text_columns,
         "coordinates": {a: frames.last.coordinate_source(a) for a in ("x", "y", "z")},
         "timestep_first": steps[0],
         "timestep_last": steps[-1],
@@ -185,6 +188,8 @@ def _info(args):
     print(f"frames:    {count}" + (f" ({empty} with no atoms)" if empty else ""))
     print(f"atoms:     {span}")
     print(f"columns:   {' '.join(columns)}")
+    if text_columns:
+        print(f"text:      {' '.join(text_columns)}")
     derived = [f"{a} from {c}" for a, c in summary["coordinates"].items() if c not in (None, a)]
     if derived:
         print(f"coords:    {', '.join(derived)}")

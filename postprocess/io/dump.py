@@ -26,9 +26,10 @@ by the TIMESTEP of their first frame, as OVITO orders wildcard files; two
 frames with the same timestep, or files whose frames overlap in time, are
 an error naming both files, with one exception: a run continued from a
 restart writes its restart step again, so a frame that repeats the step
-before it with the same content (atoms matched by id) is read once, with a
-:class:`RepeatedFrameWarning`; with other content it is an error naming the
-file or files.
+before it with the same content (atoms matched by id, positions up to the
+periodic images a restart remaps: postprocess/io/restart_join.py) is read
+once, with a :class:`RepeatedFrameWarning`; with other content it is an
+error naming the file or files.
 """
 
 from __future__ import annotations
@@ -43,6 +44,7 @@ from postprocess.io.dump_binary import _binary_frames, has_magic
 from postprocess.io.dump_binary import first_timestep as _binary_first_timestep
 from postprocess.io.dump_frame import DumpFormatError, Frame
 from postprocess.io.dump_text import _text_frames
+from postprocess.io.restart_join import same_frame
 from postprocess.io.dump_text import first_timestep as _text_first_timestep
 
 __all__ = ["DumpFormatError", "Frame", "RepeatedFrameWarning", "Trajectory", "first_timestep", "is_binary",
@@ -126,17 +128,6 @@ class Trajectory:
                     raise DumpFormatError(message)
                 previous, previous_path = frame, path
                 yield frame
-
-
-def same_frame(a: Frame, b: Frame) -> bool:
-    """Equal step, box, columns and values (atoms in id order, as the readers give them)."""
-    if a.timestep != b.timestep or a.natoms != b.natoms or list(a.columns) != list(b.columns) \
-            or list(a.text) != list(b.text) or not np.array_equal(a.box, b.box):
-        return False
-    if (a.tilt is None) != (b.tilt is None) or (a.tilt is not None and not np.array_equal(a.tilt, b.tilt)):
-        return False
-    return all(np.array_equal(a.columns[k], b.columns[k], equal_nan=True) for k in a.columns) and \
-        all(np.array_equal(a.text[k], b.text[k]) for k in a.text)
 
 
 def _order_message(first: Path, first_step: int, second: Path, second_step: int) -> str:

@@ -196,7 +196,7 @@ def _id_order(ids: np.ndarray) -> np.ndarray | None:
     """
     if not np.all(np.isfinite(ids) & (ids == np.floor(ids))):
         bad = ids[~(np.isfinite(ids) & (ids == np.floor(ids)))][0]
-        raise ValueError(f"id {bad!r} is not a whole number")
+        raise ValueError(f"id {float(bad)!r} is not a whole number")
     if ids.size < 2 or np.all(ids[1:] > ids[:-1]):
         return None
     lo, n = ids.min(), ids.size

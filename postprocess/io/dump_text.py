@@ -49,6 +49,7 @@ class _ByteSource:
         self.pos = 0
         self.lineno = 0
         self.eof = False
+        self.first_bytes = b""    # of the (decompressed) content, for saying what a file is
         self.compression = compression(path)
         self._file = None
         if self.compression == "gzip":
@@ -84,6 +85,8 @@ class _ByteSource:
         if not data:
             self.eof = True
             return False
+        if not self.first_bytes:
+            self.first_bytes = bytes(data[:8])
         self.buf += data
         return True
 
@@ -104,11 +107,11 @@ class _ByteSource:
                 self.lineno += 1
                 return line
 
-    def head(self, n: int = 8) -> bytes:
+    def head(self) -> bytes:
         """The first bytes of the (decompressed) content, for a message about what the file is."""
-        while len(self.buf) < n and self.refill():
-            pass
-        return bytes(self.buf[:n])
+        if not self.first_bytes:
+            self.refill()
+        return self.first_bytes
 
     def frame_rows(self, nrows: int, ncols: int, text: np.ndarray, threads: int | None = None):
         """Parse the next ``nrows`` rows of ``ncols`` values.
