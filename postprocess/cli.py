@@ -32,6 +32,7 @@ from tqdm import tqdm
 from postprocess.analysis import Param
 from postprocess.io import output
 from postprocess.io.dump import DumpFormatError, Trajectory
+from postprocess.io.dump_frame import printable
 from postprocess.io.forcefile import ForceFileError
 from postprocess.registry import ANALYSES
 
@@ -244,8 +245,8 @@ def main(argv=None) -> int:
 
 
 def _say(text) -> None:
-    """One line on stderr, whatever the message holds."""
-    print(" ".join(str(text).split()), file=sys.stderr)
+    """One printable line on stderr, whatever the message holds."""
+    print(printable(" ".join(str(text).split()), limit=10_000), file=sys.stderr)
 
 
 def _main(argv) -> int:
