@@ -12,7 +12,9 @@ SWEEP   ?= workflows/sweeps/bidisperse_coarse.toml
 
 .PHONY: setup plugins liggghts test demo validate bench bench-scenes sweep study000 study002 crosscheck scorecard clean
 
-setup: $(STAMP) plugins
+MPI_PTH := $(VENV)/.mpi_pth
+
+setup: $(STAMP) $(MPI_PTH) plugins
 
 # The venv and the pinned packages; redone only when the pins change.
 $(STAMP): pyproject.toml requirements.lock
@@ -20,7 +22,11 @@ $(STAMP): pyproject.toml requirements.lock
 	$(VPY) -m pip install --quiet --disable-pip-version-check -r requirements.lock
 	$(VPY) -m pip install --quiet --disable-pip-version-check --no-deps -e .
 	$(VPY) -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])' > $(VENV)/.purelib
-	echo 'import workflows.lammps_env as _ga; _ga.make_mpi_visible()' > $$(cat $(VENV)/.purelib)/granular_avalanches_mpi.pth
+	touch $@
+
+# every Python start in the venv makes MPI's library visible to `from lammps import lammps`
+$(MPI_PTH): $(STAMP) workflows/engines/lammps_env.py
+	echo 'import workflows.engines.lammps_env as _ga; _ga.make_mpi_visible()' > $$(cat $(VENV)/.purelib)/granular_avalanches_mpi.pth
 	touch $@
 
 plugins: $(STAMP) $(FASTPARSE)
@@ -49,10 +55,10 @@ demo: setup
 
 # the contact-law validation table, serial and on two ranks
 validate: setup
-	$(VPY) -m workflows.validation
+	$(VPY) -m workflows.checks.validation
 
 sweep: setup
-	$(VPY) -m workflows.sweep $(SWEEP) --jobs $(NP)
+	$(VPY) -m workflows.sweeps.runner $(SWEEP) --jobs $(NP)
 
 bench: setup
 	$(VPY) bench/bench_rotation_retard.py
@@ -70,10 +76,10 @@ bench-scenes: setup
 # study 000 at the study's N: the three fronts sweeps (resumable), then the
 # report (results/000_fronts/, the "Study 000" section of decks/README.md)
 study000: setup
-	$(VPY) -m workflows.sweep workflows/sweeps/fronts_circular_paper.toml --jobs $(NP)
-	$(VPY) -m workflows.sweep workflows/sweeps/fronts_triangle_paper.toml --jobs $(NP)
-	$(VPY) -m workflows.sweep workflows/sweeps/fronts_linear_paper.toml --jobs $(NP)
-	$(VPY) -m workflows.fronts_report
+	$(VPY) -m workflows.sweeps.runner workflows/sweeps/fronts_circular_paper.toml --jobs $(NP)
+	$(VPY) -m workflows.sweeps.runner workflows/sweeps/fronts_triangle_paper.toml --jobs $(NP)
+	$(VPY) -m workflows.sweeps.runner workflows/sweeps/fronts_linear_paper.toml --jobs $(NP)
+	$(VPY) -m workflows.reports.fronts_report
 
 # study 002 at the small preset: the repose protocol for the three particle
 # sets (about an hour on 2 cores; a finished run is kept), then the report
@@ -84,7 +90,7 @@ study002: setup
 	  test -f out/drum/$(DRUM_PRESET)_$$s/run.json || echo $$s; done | \
 	  xargs -r -P $(NP) -I{} $(VENV)/bin/lmp -in decks/drum.in -var preset $(DRUM_PRESET) \
 	    -var shapes {} -var out out/drum/$(DRUM_PRESET)_{} -log none -screen none
-	$(VPY) -m workflows.drum_report --preset $(DRUM_PRESET)
+	$(VPY) -m workflows.reports.drum_report --preset $(DRUM_PRESET)
 
 # LAMMPS against LIGGGHTS on the study-001 chute with its dam, from the same
 # settled fills (out/crosscheck/table.md, .json); finished runs are kept
@@ -92,12 +98,12 @@ PRESET ?= small
 SEEDS  ?= 1,2,3
 CROSSCHECK_OUT ?= out/crosscheck
 crosscheck: setup liggghts
-	$(VPY) -m workflows.crosscheck --preset $(PRESET) --seeds $(SEEDS) --jobs $(NP) --out $(CROSSCHECK_OUT)
+	$(VPY) -m workflows.checks.crosscheck --preset $(PRESET) --seeds $(SEEDS) --jobs $(NP) --out $(CROSSCHECK_OUT)
 
 # every published claim beside the committed products under results/ (out/scorecard.md, .json)
 scorecard: setup
-	$(VPY) -m workflows.scorecard
-	$(VPY) -m workflows.readme_tables
+	$(VPY) -m workflows.publish.scorecard
+	$(VPY) -m workflows.publish.readme_tables
 
 clean:
 	$(MAKE) -C lammps_plugins clean

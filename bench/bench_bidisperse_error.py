@@ -33,8 +33,8 @@ import numpy as np  # noqa: E402
 
 from postprocess.io.dump import read_last  # noqa: E402
 from postprocess.runout import Runout  # noqa: E402
-from workflows.committed_table import write_table  # noqa: E402
-from workflows.deck_runner import DeckError, run_deck  # noqa: E402
+from workflows.publish.committed_table import write_table  # noqa: E402
+from workflows.engines.deck_runner import DeckError, run_deck  # noqa: E402
 
 DECK = "decks/bidisperse.in"
 POINT = {"ratio": 3, "vs": 0.6}

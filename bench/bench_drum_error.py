@@ -35,7 +35,7 @@ sys.path.insert(0, str(ROOT))
 
 from postprocess.avalanches import Avalanches  # noqa: E402
 from postprocess.io.dump import Trajectory  # noqa: E402
-from workflows.deck_runner import DeckError, run_deck  # noqa: E402
+from workflows.engines.deck_runner import DeckError, run_deck  # noqa: E402
 
 DECK = "decks/drum.in"
 PROTOCOL = {"shapes": "nonconvex", "preset": "small", "settle": 2, "equilibrate": 10, "relax": 2, "cycles": 3,

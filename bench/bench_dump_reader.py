@@ -27,7 +27,7 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
 from postprocess.io.dump import iter_frames  # noqa: E402
-from workflows.deck_runner import run_deck  # noqa: E402
+from workflows.engines.deck_runner import run_deck  # noqa: E402
 
 
 def ours(path):

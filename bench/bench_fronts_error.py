@@ -29,7 +29,7 @@ sys.path.insert(0, str(ROOT))
 
 from postprocess.fronts import Fronts  # noqa: E402
 from postprocess.io.dump import Trajectory  # noqa: E402
-from workflows.deck_runner import DeckError, run_deck  # noqa: E402
+from workflows.engines.deck_runner import DeckError, run_deck  # noqa: E402
 
 ROWS = [("direct, dt x 0.1 (baseline)", {"dt_factor": 0.1}),
         ("direct, dt x 0.05", {"dt_factor": 0.05}),

@@ -27,7 +27,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from workflows.deck_runner import lmp_command  # noqa: E402
+from workflows.engines.deck_runner import lmp_command  # noqa: E402
 
 DECK = ROOT / "bench" / "in.chute_retard"
 SETS = {

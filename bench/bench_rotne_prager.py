@@ -33,7 +33,7 @@ sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "tests" / "plugins" / "rotne_prager"))
 
 import rpy_lib  # noqa: E402
-from workflows.deck_runner import lmp_command  # noqa: E402
+from workflows.engines.deck_runner import lmp_command  # noqa: E402
 
 
 def monolayer(n, seed=1):

@@ -35,8 +35,8 @@ import numpy as np  # noqa: E402
 from postprocess.io.dump import read_last  # noqa: E402
 from postprocess.io.forcefile import read_force_file  # noqa: E402
 from postprocess.impact import decompose  # noqa: E402
-from workflows.committed_table import write_table  # noqa: E402
-from workflows.deck_runner import DeckError, run_deck  # noqa: E402
+from workflows.publish.committed_table import write_table  # noqa: E402
+from workflows.engines.deck_runner import DeckError, run_deck  # noqa: E402
 
 SCENES = {
     "chute": {

@@ -39,8 +39,8 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from workflows.deck_runner import lmp_command  # noqa: E402
-from workflows.lammps_env import executable  # noqa: E402
+from workflows.engines.deck_runner import lmp_command  # noqa: E402
+from workflows.engines.lammps_env import executable  # noqa: E402
 
 SECTIONS = ("Pair", "Neigh", "Comm", "Output", "Modify", "Other")
 SCENES = {

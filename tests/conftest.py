@@ -19,7 +19,7 @@ def out(tmp_path):
 def refused(out):
     """Run a deck that must stop; returns (exit code, its output). The table-driven
     bad-input tests of every deck and style assert their exact messages on it."""
-    from workflows.deck_runner import DeckError, run_deck
+    from workflows.engines.deck_runner import DeckError, run_deck
 
     def run(deck, variables=None, nprocs=1):
         with pytest.raises(DeckError) as err:
@@ -39,7 +39,7 @@ STUDY_001_OUTPUTS = {"chute": ({"dam": 1}, ("forces.txt", "dump.flow", "dump.dep
 @pytest.fixture
 def scene_outputs(out):
     """Run a study-001 scene at tiny with extra variables; its outputs' bytes by file name."""
-    from workflows.deck_runner import run_deck
+    from workflows.engines.deck_runner import run_deck
 
     def run(scene, label, variables):
         extra, names = STUDY_001_OUTPUTS[scene]

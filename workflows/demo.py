@@ -29,9 +29,9 @@ from pathlib import Path
 from postprocess.io.dump import read_last
 from postprocess.io.output import write_json
 from postprocess.plots import deposit_plan, force_time
-from workflows.chute_metrics import chute_metrics
-from workflows.deck_runner import DeckError, run_deck
-from workflows.runinfo import recorded_number
+from workflows.checks.chute_metrics import chute_metrics
+from workflows.engines.deck_runner import DeckError, run_deck
+from workflows.engines.runinfo import recorded_number
 
 DECK = "decks/chute.in"
 

@@ -2,7 +2,7 @@
 
 A failure (bad input, a full disk, a killed process) never leaves a
 half-written file under the final name. Used by the CLI's outputs, the
-decks' run records (workflows/runinfo.py) and the sweeps' products and index.
+decks' run records (workflows/engines/runinfo.py) and the sweeps' products and index.
 """
 
 from __future__ import annotations

@@ -5,7 +5,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-from workflows.lammps_env import executable
+from workflows.engines.lammps_env import executable
 
 ROOT = Path(__file__).resolve().parents[2]
 CLEAN_ENV = {k: v for k, v in os.environ.items()
@@ -53,7 +53,7 @@ def test_plain_python_imports_lammps_without_ld_library_path():
 
 
 def test_project_helper_gives_lammps_with_plugin_styles():
-    code = ("from workflows.lammps_env import lammps; "
+    code = ("from workflows.engines.lammps_env import lammps; "
             "l = lammps(cmdargs=['-log','none','-screen','none']); "
             "print(['fix', 'rotation/retard'] in l.available_plugins())")
     proc = run([sys.executable, "-c", code])

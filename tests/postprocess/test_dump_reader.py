@@ -101,7 +101,7 @@ dump_modify t format float %.17g
 dump b all custom 50 {tmp_path}/d.bin id type x y z vx vy vz radius
 run 200
 """)
-    from workflows.lammps_env import executable
+    from workflows.engines.lammps_env import executable
 
     proc = subprocess.run([executable("lmp"), "-in", str(deck), "-log", "none"], capture_output=True,
                           text=True, timeout=120)
@@ -200,7 +200,7 @@ def test_missing_column_names_the_columns(tmp_path):
 
 def test_lammps_dumps_with_time_and_units_items(out):
     """LAMMPS writes ITEM: UNITS and ITEM: TIME ahead of ITEM: TIMESTEP (dump_modify time/units yes)."""
-    from workflows.deck_runner import run_deck
+    from workflows.engines.deck_runner import run_deck
     run_deck("tests/decks/dump_time.in", out)
     assert (out / "dump.txt").read_text().startswith("ITEM: UNITS\nsi\nITEM: TIME\n")
     for name in ("dump.txt", "dump.bin"):

@@ -16,7 +16,7 @@ import zstandard
 
 from postprocess.cli import main
 from postprocess.io.dump import DumpFormatError, Trajectory, iter_frames
-from workflows.deck_runner import run_deck
+from workflows.engines.deck_runner import run_deck
 
 
 @pytest.fixture(scope="module")

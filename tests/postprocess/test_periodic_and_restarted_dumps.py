@@ -16,7 +16,7 @@ from postprocess.cli import main
 from postprocess.io.dump import DumpFormatError, RepeatedFrameWarning, Trajectory, iter_frames
 from postprocess.io.dump_frame import WrappedCoordinatesError
 from postprocess.runout import Runout
-from workflows.deck_runner import run_deck
+from workflows.engines.deck_runner import run_deck
 
 TRAVEL_X = 10.0    # speed 1 for 1000 steps of 0.01
 

@@ -8,8 +8,8 @@ import pytest
 
 from postprocess.io.dump import Trajectory, iter_frames, read_last
 from postprocess.runout import Runout
-from workflows.deck_runner import run_deck
-from workflows.reference import load
+from workflows.engines.deck_runner import run_deck
+from workflows.checks.reference import load
 
 DECK = "decks/bidisperse.in"
 TAN30 = math.tan(math.radians(30))

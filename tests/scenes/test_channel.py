@@ -5,8 +5,8 @@ import pytest
 from postprocess.impact import Impact
 from postprocess.io.dump import iter_frames
 from postprocess.io.forcefile import read_force_file
-from workflows.deck_runner import run_deck
-from workflows.reference import load
+from workflows.engines.deck_runner import run_deck
+from workflows.checks.reference import load
 
 DECK = "decks/channel.in"
 

@@ -9,8 +9,8 @@ import pytest
 from postprocess.impact import Impact
 from postprocess.io.dump import iter_frames
 from postprocess.io.forcefile import read_force_file
-from workflows.deck_runner import run_deck
-from workflows.reference import dam_normal, load
+from workflows.engines.deck_runner import run_deck
+from workflows.checks.reference import dam_normal, load
 
 CHUTE, PSM = "decks/chute.in", "decks/psm.in"
 DENSITY_CS6 = 3030.0
@@ -133,7 +133,7 @@ def test_tiny_psm_writes_every_building_and_row(out):
     assert all(rows_hit), rows_hit
     assert list(iter_frames(out / "dump.deposit"))[0].natoms == 600
     # the report reads the same files: peaks are the force files' own maxima
-    from workflows.psm_report import summarise
+    from workflows.reports.psm_report import summarise
     summary = summarise(out)
     assert summary["rows"]["row1"] == pytest.approx(
         np.linalg.norm(np.column_stack([forces[f"row1_f{c}"] for c in "xyz"]), axis=1).max())

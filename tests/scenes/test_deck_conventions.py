@@ -6,7 +6,7 @@ import re
 
 import pytest
 
-from workflows.deck_runner import DeckError, run_deck
+from workflows.engines.deck_runner import DeckError, run_deck
 
 COLLISION = "decks/validation/collision.in"
 
@@ -62,7 +62,7 @@ def test_run_json_records_deck_variables_versions_and_ranks(out):
 def test_out_defaults_to_scene_and_preset_folder(tmp_path):
     import subprocess
 
-    from workflows.deck_runner import PROJECT_ROOT, lmp_command
+    from workflows.engines.deck_runner import PROJECT_ROOT, lmp_command
 
     cmd = lmp_command(PROJECT_ROOT / COLLISION, {"preset": "tiny"})
     # decks include files relative to the project root; run from a copy of it

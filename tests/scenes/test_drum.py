@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 
 from postprocess.io.dump import iter_frames
-from workflows.deck_runner import run_deck
-from workflows.drum_clumps import fill_polygon
+from workflows.engines.deck_runner import run_deck
+from workflows.geometry.drum_clumps import fill_polygon
 
 DECK = "decks/drum.in"
 MU = 0.5

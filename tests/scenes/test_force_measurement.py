@@ -7,7 +7,7 @@ import pytest
 
 from postprocess.cli import main as postprocess
 from postprocess.io.forcefile import read_force_file
-from workflows.deck_runner import run_deck
+from workflows.engines.deck_runner import run_deck
 
 DECK = "decks/validation/plate_heap.in"
 

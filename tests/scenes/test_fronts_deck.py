@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from postprocess.io.dump import iter_frames
-from workflows.deck_runner import run_deck
+from workflows.engines.deck_runner import run_deck
 
 DECK = "decks/fronts.in"
 SETUPS = [(1, "circular"), (1, "linear"), (2, "triangle")]

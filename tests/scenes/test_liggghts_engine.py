@@ -12,11 +12,11 @@ import numpy as np
 import pytest
 
 from postprocess.io.forcefile import read_force_file
-from workflows import liggghts_run
-from workflows.chute_geometry import ChuteGeometry
-from workflows.chute_mesh import write_meshes
-from workflows.deck_runner import PROJECT_ROOT, run_deck
-from workflows.heap_meshes import main as heap_meshes
+from workflows.engines import liggghts_run
+from workflows.geometry.chute_geometry import ChuteGeometry
+from workflows.geometry.chute_mesh import write_meshes
+from workflows.engines.deck_runner import PROJECT_ROOT, run_deck
+from workflows.geometry.heap_meshes import main as heap_meshes
 
 LIGGGHTS = shutil.which("liggghts")
 if LIGGGHTS is None:
@@ -98,7 +98,7 @@ def test_a_ball_rolls_over_the_mesh_transition_as_over_the_cylinder(tmp_path):
         speeds[tolerance] = _run_out_speed(tmp_path / f"liggghts_{tolerance}" / "dump.roll")
     # rolling without slip from s = 0.5 m (a 0.805 m drop): v = sqrt(10/7 g h) = 3.359 m/s
     assert reference == pytest.approx(3.358, abs=0.002)
-    # the default chords (workflows/liggghts_run.py ARC_TOLERANCE) cost it under 0.05 %; 26 chords over 0.1 %
+    # the default chords (workflows/engines/liggghts_run.py ARC_TOLERANCE) cost it under 0.05 %; 26 chords over 0.1 %
     assert speeds[1e-6] == pytest.approx(reference, rel=5e-4)
     assert speeds[5e-5] < reference * (1 - 1e-3)
 

@@ -1,6 +1,6 @@
 """Scene physics against reference values with tolerances from seed scatter (tests/reference/*.yaml).
 
-Each file was made by ``python -m workflows.reference make SCENE`` from at
+Each file was made by ``python -m workflows.checks.reference make SCENE`` from at
 least three seeds; here the deck runs at the file's test seed and every
 quantity must lie within its tolerance (twice the seeds' standard
 deviation) of the reference. A deliberate change of physics regenerates the
@@ -9,7 +9,7 @@ file, and its commit says why.
 
 import pytest
 
-from workflows.reference import REFERENCE_DIR, SCENES, compare, load, measure
+from workflows.checks.reference import REFERENCE_DIR, SCENES, compare, load, measure
 
 SCENE_FILES = sorted(p.stem for p in REFERENCE_DIR.glob("*.yaml"))
 

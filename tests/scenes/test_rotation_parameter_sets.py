@@ -5,7 +5,7 @@ import math
 
 import pytest
 
-from workflows.deck_runner import run_deck
+from workflows.engines.deck_runner import run_deck
 
 INF = math.inf
 

@@ -7,7 +7,7 @@ import math
 
 import pytest
 
-from workflows import validation as v
+from workflows.checks import validation as v
 
 
 @pytest.mark.parametrize("e", [0.2, 0.5, 0.9])

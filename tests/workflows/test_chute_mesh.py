@@ -1,4 +1,4 @@
-"""The chute's STL meshes (workflows/chute_mesh.py): distance from the analytic bed,
+"""The chute's STL meshes (workflows/geometry/chute_mesh.py): distance from the analytic bed,
 orientation, closure, the files LIGGGHTS reads, and bad input."""
 
 import math
@@ -9,8 +9,8 @@ from collections import Counter
 import numpy as np
 import pytest
 
-from workflows.chute_geometry import ChuteGeometry
-from workflows.chute_mesh import (arc_facets, chute_meshes, facet_normal, largest_bed_deviation, read_stl,
+from workflows.geometry.chute_geometry import ChuteGeometry
+from workflows.geometry.chute_mesh import (arc_facets, chute_meshes, facet_normal, largest_bed_deviation, read_stl,
                                   write_meshes)
 
 
@@ -145,7 +145,7 @@ def test_without_dam_there_is_no_dam_mesh(geometry):
     (["--dam-thick", "0"], "chute_mesh: dam_thick must be > 0, got 0.0"),
 ])
 def test_bad_input_stops_with_a_message_and_writes_nothing(tmp_path, args, message):
-    proc = subprocess.run([sys.executable, "-m", "workflows.chute_mesh", *args, "--out", str(tmp_path / "m")],
+    proc = subprocess.run([sys.executable, "-m", "workflows.geometry.chute_mesh", *args, "--out", str(tmp_path / "m")],
                           capture_output=True, text=True)
     assert proc.returncode == 2 and message in proc.stderr
     assert not (tmp_path / "m").exists()

@@ -1,8 +1,8 @@
-"""workflows.committed_table: a benchmark's table with the command and the commits that made it."""
+"""workflows.publish.committed_table: a benchmark's table with the command and the commits that made it."""
 
 import re
 
-from workflows.committed_table import write_table
+from workflows.publish.committed_table import write_table
 
 
 def test_the_table_file_holds_caption_table_and_provenance(tmp_path):

@@ -7,8 +7,8 @@ import subprocess
 import pytest
 
 from postprocess.io.dump import iter_frames
-from workflows.crosscheck import ENGINES, METRICS, compare, parse_seeds, table_markdown
-from workflows.deck_runner import PROJECT_ROOT
+from workflows.checks.crosscheck import ENGINES, METRICS, compare, parse_seeds, table_markdown
+from workflows.engines.deck_runner import PROJECT_ROOT
 
 
 def _runs(values):

@@ -1,4 +1,4 @@
-"""workflows.drum_shapes / drum_clumps / drum_particles: study 002's particle sets and their clumps.
+"""workflows.geometry.drum_shapes / drum_clumps / drum_particles: study 002's particle sets and their clumps.
 
 Exact values come from an independent route: shapely for the area and the
 centroid, and a constrained triangulation with the triangle formulas for the
@@ -12,9 +12,9 @@ import pytest
 import shapely
 from shapely.geometry import Polygon
 
-from workflows import drum_particles
-from workflows.drum_clumps import bump_height, fill_polygon
-from workflows.drum_shapes import (MEAN_RADIUS, SHAPE_SETS, convex_hull, internal_angles,
+from workflows.geometry import drum_particles
+from workflows.geometry.drum_clumps import bump_height, fill_polygon
+from workflows.geometry.drum_shapes import (MEAN_RADIUS, SHAPE_SETS, convex_hull, internal_angles,
                                    particle_sets, polygon_area)
 
 SETS = particle_sets(1)

@@ -1,4 +1,4 @@
-"""workflows.drum_report on tiny drum runs: products, index, figures, and a README section
+"""workflows.reports.drum_report on tiny drum runs: products, index, figures, and a README section
 rewritten in place between its markers."""
 
 import csv
@@ -6,8 +6,8 @@ import json
 
 from postprocess.avalanches import Avalanches
 from postprocess.io.dump import Trajectory
-from workflows import drum_report
-from workflows.deck_runner import run_deck
+from workflows.reports import drum_report
+from workflows.engines.deck_runner import run_deck
 
 
 def test_report_writes_products_index_figures_and_its_section(tmp_path):

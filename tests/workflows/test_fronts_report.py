@@ -1,6 +1,6 @@
-"""workflows.fronts_report: the README section is rebuilt between its markers, from the summary."""
+"""workflows.reports.fronts_report: the README section is rebuilt between its markers, from the summary."""
 
-from workflows.fronts_report import BEGIN, END, markdown, summarise_linear, write_section
+from workflows.reports.fronts_report import BEGIN, END, markdown, summarise_linear, write_section
 
 
 def test_section_is_replaced_between_its_markers(tmp_path):

@@ -1,7 +1,7 @@
-"""workflows.readme_tables: decks/README.md's measured tables come from results/, not from typing."""
+"""workflows.publish.readme_tables: decks/README.md's measured tables come from results/, not from typing."""
 
-from workflows.deck_runner import PROJECT_ROOT
-from workflows.readme_tables import INCLUDED, TABLES, Included, Table, main, render, render_included
+from workflows.engines.deck_runner import PROJECT_ROOT
+from workflows.publish.readme_tables import INCLUDED, TABLES, Included, Table, main, render, render_included
 
 README = PROJECT_ROOT / "decks" / "README.md"
 

@@ -1,4 +1,4 @@
-from workflows.runinfo import parse_variables
+from workflows.engines.runinfo import parse_variables
 
 LISTING = """
 Info-Info-Info

@@ -1,9 +1,9 @@
-"""workflows.scorecard: verdicts from products, 'not run' with its command, nothing typed in."""
+"""workflows.publish.scorecard: verdicts from products, 'not run' with its command, nothing typed in."""
 
 import json
 
-from workflows.scorecard import AGREES, DIFFERS, NOT_RUN, TREND, evaluate, load_claims, markdown
-from workflows.deck_runner import PROJECT_ROOT
+from workflows.publish.scorecard import AGREES, DIFFERS, NOT_RUN, TREND, evaluate, load_claims, markdown
+from workflows.engines.deck_runner import PROJECT_ROOT
 
 
 def claim(**fields):

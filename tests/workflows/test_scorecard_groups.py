@@ -1,10 +1,10 @@
-"""workflows.scorecard_groups: case-against-case verdicts on constructed sweep indexes."""
+"""workflows.publish.scorecard_groups: case-against-case verdicts on constructed sweep indexes."""
 
 import math
 
 import pytest
 
-from workflows.scorecard import AGREES, DIFFERS, NOT_RUN, TREND, evaluate
+from workflows.publish.scorecard import AGREES, DIFFERS, NOT_RUN, TREND, evaluate
 
 
 def write_index(root, rows, columns=("cs", "peak")):

@@ -1,4 +1,4 @@
-"""workflows.sweep: complete, resume after a kill, record failures, refuse bad specs."""
+"""workflows.sweeps.runner: complete, resume after a kill, record failures, refuse bad specs."""
 
 import csv
 import json
@@ -11,8 +11,8 @@ from pathlib import Path
 
 import pytest
 
-from workflows.sweep import main, provenance
-from workflows.sweep_spec import load_spec
+from workflows.sweeps.runner import main, provenance
+from workflows.sweeps.spec import load_spec
 
 ROOT = Path(__file__).resolve().parents[2]
 DECK = "decks/validation/collision.in"
@@ -69,7 +69,7 @@ def test_killed_sweep_resumes_without_redoing_or_losing_runs(tmp_path):
     spec = write_spec(tmp_path, FOUR.replace("0.2, 0.4, 0.6, 0.8", "0.2, 0.4, 0.6, 0.8")
                       + "\n[fixed]\ndt = 2e-8\n")
     out = tmp_path / "out"
-    proc = subprocess.Popen([sys.executable, "-m", "workflows.sweep", str(spec), "--out", str(out)],
+    proc = subprocess.Popen([sys.executable, "-m", "workflows.sweeps.runner", str(spec), "--out", str(out)],
                             cwd=ROOT, start_new_session=True, stdout=subprocess.DEVNULL,
                             stderr=subprocess.DEVNULL)
     deadline = time.time() + 120
@@ -115,7 +115,7 @@ keys = ["e_measured"]
 def test_runs_read_the_decks_snapshot_taken_when_the_sweep_starts(tmp_path, monkeypatch):
     """The runs run from OUT/deck_snapshot, so edits to decks/ during a sweep cannot reach them:
     a snapshot whose deck stops at once makes every run fail with its message."""
-    import workflows.sweep as sweep
+    import workflows.sweeps.runner as sweep
 
     real = sweep.snapshot_decks
 
@@ -276,7 +276,7 @@ def test_four_point_bidisperse_sweep_indexes_mu_and_gini(tmp_path):
 
 @pytest.mark.parametrize("spec", sorted((ROOT / "workflows" / "sweeps").glob("*.toml")))
 def test_shipped_specs_parse(spec):
-    from workflows.sweep import load_spec
+    from workflows.sweeps.runner import load_spec
     assert len(load_spec(spec).points) > 0
 
 
@@ -297,7 +297,7 @@ def test_a_stopped_sweep_leaves_no_run_behind(tmp_path, sig):
     # slow points (dt 2e-9) on 2 workers, each under mpirun on 2 ranks
     spec = write_spec(tmp_path, "nprocs = 2\n" + FOUR + "\n[fixed]\ndt = 2e-9\n")
     out = tmp_path / "out"
-    proc = subprocess.Popen([sys.executable, "-m", "workflows.sweep", str(spec), "--out", str(out), "--jobs", "2"],
+    proc = subprocess.Popen([sys.executable, "-m", "workflows.sweeps.runner", str(spec), "--out", str(out), "--jobs", "2"],
                             cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     deadline = time.time() + 60
     while time.time() < deadline and len([p for p in processes_naming(str(out / "runs")) if p != proc.pid]) < 4:
@@ -313,7 +313,7 @@ def test_a_stopped_sweep_leaves_no_run_behind(tmp_path, sig):
 
 
 def test_a_deck_past_its_timeout_leaves_no_process_behind(tmp_path):
-    from workflows.deck_runner import run_deck
+    from workflows.engines.deck_runner import run_deck
 
     out = tmp_path / "slow"
     with pytest.raises(subprocess.TimeoutExpired):

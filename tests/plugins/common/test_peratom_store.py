@@ -2,7 +2,7 @@
 
 import pytest
 
-from workflows.deck_runner import run_deck
+from workflows.engines.deck_runner import run_deck
 
 DECK = "tests/decks/peratom_store_restart.in"
 

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from postprocess.io.dump import read_last
-from workflows.deck_runner import run_deck
+from workflows.engines.deck_runner import run_deck
 
 FLOW = "tests/decks/retard_flow.in"
 BAD = "tests/decks/granular_hooke_bad_input.in"

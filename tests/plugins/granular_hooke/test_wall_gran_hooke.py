@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 from postprocess.io.dump import iter_frames, read_last
-from workflows.deck_runner import run_deck
+from workflows.engines.deck_runner import run_deck
 
 FLOW = "tests/decks/wall_reach_flow.in"
 BAD = "tests/decks/wall_gran_hooke_bad_input.in"

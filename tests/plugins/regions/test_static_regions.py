@@ -17,7 +17,7 @@ import numpy as np
 import pytest
 
 from postprocess.io.dump import iter_frames
-from workflows.deck_runner import run_deck
+from workflows.engines.deck_runner import run_deck
 
 
 def runs_of(tmp_path, deck, variable, styles, variables=None):

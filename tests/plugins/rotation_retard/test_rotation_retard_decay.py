@@ -8,7 +8,7 @@ import math
 import pytest
 
 from dumpfile import read_last
-from workflows.deck_runner import run_deck
+from workflows.engines.deck_runner import run_deck
 
 WALL = "tests/decks/retard_spin_wall.in"
 CLUSTER = "tests/decks/retard_spin_cluster.in"

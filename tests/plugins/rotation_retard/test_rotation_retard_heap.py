@@ -1,7 +1,7 @@
 """Study 001's claim: rotation control keeps a poured heap of spheres (mu = 0.7) steep."""
 
-from workflows.reference import load
-from workflows.validation import heap_angles
+from workflows.checks.reference import load
+from workflows.checks.validation import heap_angles
 
 
 def test_rotation_control_steepens_the_heap_by_at_least_8_degrees(out):

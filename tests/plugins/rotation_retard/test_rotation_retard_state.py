@@ -3,7 +3,7 @@
 import numpy as np
 
 from dumpfile import read_frames
-from workflows.deck_runner import run_deck
+from workflows.engines.deck_runner import run_deck
 
 
 def trace(path, *columns):

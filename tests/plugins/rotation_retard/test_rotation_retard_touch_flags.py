@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 from dumpfile import read_last
-from workflows.deck_runner import run_deck
+from workflows.engines.deck_runner import run_deck
 
 FLOW = "tests/decks/retard_flow.in"
 STYLE = {"granular": "granular", "granular_hooke": "granular/hooke",

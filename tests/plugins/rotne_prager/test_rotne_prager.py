@@ -8,7 +8,7 @@ from pygrpy.grpy_tensors import muTT
 
 import rpy_lib
 from postprocess.io.dump import iter_frames
-from workflows.deck_runner import DeckError, run_deck
+from workflows.engines.deck_runner import DeckError, run_deck
 
 DECK = "decks/validation/rp_pair.in"
 
@@ -277,7 +277,7 @@ BAD = [
 
 @pytest.mark.parametrize("args,message", BAD, ids=[m[26:60] for _, m in BAD])
 def test_bad_input_stops_with_its_message(tmp_path, args, message):
-    from workflows.lammps_env import executable
+    from workflows.engines.lammps_env import executable
     import subprocess
 
     deck = tmp_path / "in.bad"
@@ -292,7 +292,7 @@ def test_bad_input_stops_with_its_message(tmp_path, args, message):
 
 
 def test_atom_style_without_radius_is_refused(tmp_path):
-    from workflows.lammps_env import executable
+    from workflows.engines.lammps_env import executable
     import subprocess
 
     deck = tmp_path / "in.bad"

@@ -11,7 +11,7 @@ a subgroup; every bad argument stops LAMMPS with a message naming it.
 import numpy as np
 import pytest
 
-from workflows.deck_runner import DeckError, run_deck
+from workflows.engines.deck_runner import DeckError, run_deck
 
 # forces.txt columns after the step: plugin floor xyz, sides xyz | stock floor xyz, sides xyz |
 # plugin on `half` sides xyz | stock on `half` sides xyz

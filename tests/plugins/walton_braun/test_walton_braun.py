@@ -15,7 +15,7 @@ import json
 import numpy as np
 import pytest
 
-from workflows.deck_runner import DeckError, run_deck
+from workflows.engines.deck_runner import DeckError, run_deck
 
 DECK = "tests/decks/walton_braun_probe.in"
 KL = 1e5

@@ -1,6 +1,6 @@
 """Study 001, section 3.3: the protection structure matrix against the buildings' impact forces.
 
-    python -m workflows.psm_report RUN_NO_PSM RUN_ATTACK_110 RUN_ATTACK_45 [--json OUT]
+    python -m workflows.reports.psm_report RUN_NO_PSM RUN_ATTACK_110 RUN_ATTACK_45 [--json OUT]
 
 Each RUN is the output folder of ``decks/psm.in`` (``-var psm 0``, ``-var
 psm 1 -var attack 110``, ``-var psm 1 -var attack 45``). Prints, per run, each

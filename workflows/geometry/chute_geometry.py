@@ -3,7 +3,7 @@
 ``decks/include/chute_profile.in`` (incline, transition, run-out, width) and
 ``decks/include/chute_dam.in`` (the dam block) are the single source: this
 module reads their ``variable NAME equal NUMBER`` lines, so the STL meshes of
-the LIGGGHTS decks (``workflows/chute_mesh.py``) and the demo's plots cannot
+the LIGGGHTS decks (``workflows/geometry/chute_mesh.py``) and the demo's plots cannot
 drift from the LAMMPS walls. The bed curve is study 001, section 3.2: an
 incline of ``incline`` m at ``angle``, a cylinder of radius
 ``transition / angle`` tangent to both planes, a horizontal run-out.
@@ -18,7 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
-PROJECT_ROOT = Path(__file__).resolve().parent.parent
+PROJECT_ROOT = Path(__file__).resolve().parents[2]
 BED_INCLUDE = PROJECT_ROOT / "decks/include/chute_profile.in"
 DAM_INCLUDE = PROJECT_ROOT / "decks/include/chute_dam.in"
 

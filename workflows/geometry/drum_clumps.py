@@ -33,7 +33,7 @@ import shapely
 from scipy.optimize import minimize
 from shapely.geometry import Point, Polygon
 
-from workflows.drum_shapes import polygon_moments
+from workflows.geometry.drum_shapes import polygon_moments
 
 
 @dataclass(frozen=True)

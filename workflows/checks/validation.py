@@ -11,7 +11,7 @@ with a formula evaluated here, independently of the deck:
 * a poured heap keeps a steeper angle of repose with the rotation control of
   study 001 (``fix rotation/retard``) than with free rotation: at least 8 deg.
 
-``python -m workflows.validation`` (what ``make demo`` runs) prints the table,
+``python -m workflows.checks.validation`` (what ``make demo`` runs) prints the table,
 serial and under ``mpirun -np 2``; it exits 1 if a check fails.
 """
 
@@ -23,7 +23,7 @@ import sys
 from dataclasses import dataclass
 from pathlib import Path
 
-from workflows.deck_runner import run_deck
+from workflows.engines.deck_runner import run_deck
 
 G = 9.81
 DENSITY, RADIUS, KN = 2650.0, 0.005, 1e5

@@ -20,7 +20,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from postprocess.registry import ANALYSES
-from workflows.deck_runner import PROJECT_ROOT
+from workflows.engines.deck_runner import PROJECT_ROOT
 
 SPEC_KEYS = {"name", "deck", "preset", "fixed", "grid", "points", "repeats", "seed_variable",
              "analyses", "plots", "results", "nprocs"}

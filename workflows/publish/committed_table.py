@@ -2,7 +2,7 @@
 
 A benchmark in bench/ that measures a table quoted by decks/README.md writes
 it here (``write_table``) as well as to stdout; ``make scorecard``
-(workflows/readme_tables.py) then copies the file between the README's
+(workflows/publish/readme_tables.py) then copies the file between the README's
 markers, so the README's speed-against-error tables are never typed in.
 """
 

@@ -1,6 +1,6 @@
 """The measured tables of decks/README.md, generated from the committed sweep indexes under results/.
 
-    python -m workflows.readme_tables [--readme decks/README.md] [--check]
+    python -m workflows.publish.readme_tables [--readme decks/README.md] [--check]
 
 The scorecard's table goes between ``<!-- scorecard: begin (make
 scorecard) -->`` and ``<!-- scorecard: end -->``. Each table below groups one index's rows (status ok) by its case variables
@@ -12,7 +12,7 @@ exits 1 when the file differs from what the committed products give (the
 test suite runs it, so a number typed into a table is caught). A missing
 index leaves the table saying "not run" with the command that makes it.
 A benchmark's committed table (``Included``: results/<study>/bench_*.md,
-written by workflows/committed_table.py) is copied between its markers as it
+written by workflows/publish/committed_table.py) is copied between its markers as it
 stands.
 """
 
@@ -24,9 +24,9 @@ import sys
 from dataclasses import dataclass
 from pathlib import Path
 
-from workflows.deck_runner import PROJECT_ROOT
-from workflows.scorecard import evaluate, load_claims, markdown
-from workflows.scorecard_groups import read_rows
+from workflows.engines.deck_runner import PROJECT_ROOT
+from workflows.publish.scorecard import evaluate, load_claims, markdown
+from workflows.publish.scorecard_groups import read_rows
 
 
 @dataclass(frozen=True)
@@ -167,7 +167,7 @@ SCORECARD_BEGIN, SCORECARD_END = "<!-- scorecard: begin (make scorecard) -->", "
 
 
 def scorecard_section(root: Path = PROJECT_ROOT) -> str:
-    """The whole scorecard (workflows/scorecard.py) as a README section, markers included."""
+    """The whole scorecard (workflows/publish/scorecard.py) as a README section, markers included."""
     claims = load_claims(root / "workflows" / "published.toml")
     table = markdown([evaluate(c, root) for c in claims]).split("\n", 4)[4].rstrip("\n")
     return f"{SCORECARD_BEGIN}\n{table}\n{SCORECARD_END}"
@@ -190,7 +190,7 @@ def rewrite(readme: Path, root: Path = PROJECT_ROOT) -> str:
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m workflows.readme_tables", description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(prog="python -m workflows.publish.readme_tables", description=__doc__.splitlines()[0])
     parser.add_argument("--readme", type=Path, default=PROJECT_ROOT / "decks" / "README.md")
     parser.add_argument("--check", action="store_true", help="exit 1 if the README's tables are stale")
     args = parser.parse_args(argv)

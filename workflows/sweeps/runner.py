@@ -1,9 +1,9 @@
 """Resumable parameter sweeps over a deck, in two stages: run, then analyse.
 
-    python -m workflows.sweep SPEC.toml [--jobs N] [--out DIR] [--reanalyse]
-    mpiexec -n K python -m mpi4py.futures -m workflows.sweep SPEC.toml
+    python -m workflows.sweeps.runner SPEC.toml [--jobs N] [--out DIR] [--reanalyse]
+    mpiexec -n K python -m mpi4py.futures -m workflows.sweeps.runner SPEC.toml
 
-The spec (workflows/sweep_spec.py) is checked whole before any run. Each
+The spec (workflows/sweeps/spec.py) is checked whole before any run. Each
 state point runs in ``OUT/runs/<hash>/``, the hash being that of the state
 point. Each stage has its own product, written under a temporary name and
 renamed, as in the ``row`` workflow tool:
@@ -45,8 +45,8 @@ from pathlib import Path
 
 from postprocess.io.output import write_atomic, write_csv, write_json
 from postprocess.registry import ANALYSES
-from workflows.deck_runner import PROJECT_ROOT, DeckError, end_running_decks, run_deck, snapshot_decks
-from workflows.sweep_spec import AnalysisSpec, Spec, SpecError, load_spec
+from workflows.engines.deck_runner import PROJECT_ROOT, DeckError, end_running_decks, run_deck, snapshot_decks
+from workflows.sweeps.spec import AnalysisSpec, Spec, SpecError, load_spec
 
 __all__ = ["Spec", "SpecError", "analyse_run", "load_spec", "main", "run_point", "run_sweep"]
 
@@ -268,7 +268,7 @@ def run_sweep(spec: Spec, out: Path, jobs: int = 1, progress: bool = True,
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(prog="workflows.sweep", description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(prog="workflows.sweeps.runner", description=__doc__.splitlines()[0])
     parser.add_argument("spec", type=Path)
     parser.add_argument("--jobs", type=int, default=1, help="local worker processes (without MPI)")
     parser.add_argument("--out", type=Path, default=None, help="default out/sweeps/<spec name>")
@@ -278,7 +278,7 @@ def main(argv=None) -> int:
     try:
         spec = load_spec(args.spec)
     except SpecError as exc:
-        print(f"workflows.sweep: {exc}", file=sys.stderr)
+        print(f"workflows.sweeps.runner: {exc}", file=sys.stderr)
         return 2
     out = args.out or PROJECT_ROOT / "out" / "sweeps" / spec.name
     rows = run_sweep(spec, out, args.jobs, again=args.reanalyse)

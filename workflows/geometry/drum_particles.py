@@ -1,6 +1,6 @@
 """Write the particles and the drum wall of study 002 for LAMMPS (decks/drum.in runs this).
 
-    python -m workflows.drum_particles --shapes round|convex|nonconvex --out DIR
+    python -m workflows.geometry.drum_particles --shapes round|convex|nonconvex --out DIR
         [--count N] [--drum-radius R] [--disc-radius F] [--spacing F]
         [--round-model disc|clump] [--density RHO] [--wall-sides 40] [--seed S]
 
@@ -11,7 +11,7 @@ Writes into DIR:
   molecule 0 the wall; d_particle_radius is the particle's equivalent radius
   on its first disc and 0 elsewhere (the deck dumps one row per particle);
   per-atom masses are the discs' weights
-  (workflows.drum_clumps);
+  (workflows.geometry.drum_clumps);
 * ``bodies.rigid``: the bodies' exact mass, centre and inertia for
   ``fix rigid/small ... infile`` (clump models only);
 * ``particles.in``: LAMMPS variables the deck reads (counts, the mean radius,
@@ -40,8 +40,8 @@ from pathlib import Path
 import numpy as np
 
 from postprocess.io.output import write_atomic
-from workflows.drum_clumps import Clump, bump_height, fill_polygon, outline_points
-from workflows.drum_shapes import (CONVEX_COUNT, MEAN_RADIUS, NONCONVEX_COUNT, SHAPE_SETS,
+from workflows.geometry.drum_clumps import Clump, bump_height, fill_polygon, outline_points
+from workflows.geometry.drum_shapes import (CONVEX_COUNT, MEAN_RADIUS, NONCONVEX_COUNT, SHAPE_SETS,
                                    ParticleSets, particle_sets, polygon_area, polygon_moments)
 
 DENSITY_2D = 5000.0       # kg/m^2, Table 1
@@ -175,7 +175,7 @@ def write(out: Path, built: dict, args) -> dict:
         molecules.append((atom_id, 0, 0.0, 0.0, 0.0))
     half = 1.2 * (args.drum_radius + 2 * WALL_DISC_FACTOR * args.disc_radius)
     lines = [f"study 002 drum: shapes {args.shapes}, count {args.count}, seed {args.seed} "
-             f"(workflows/drum_particles.py)", "",
+             f"(workflows/geometry/drum_particles.py)", "",
              f"{atom_id} atoms", "2 atom types", "",
              f"{-half:.10g} {half:.10g} xlo xhi", f"{-half:.10g} {half:.10g} ylo yhi",
              "-0.05 0.05 zlo zhi", "", "Atoms # sphere", ""]
@@ -236,7 +236,7 @@ def _atomic_text(path: Path, text: str) -> None:
 
 
 def parse_args(argv=None):
-    p = argparse.ArgumentParser(prog="python -m workflows.drum_particles", description=__doc__.split("\n")[0])
+    p = argparse.ArgumentParser(prog="python -m workflows.geometry.drum_particles", description=__doc__.split("\n")[0])
     p.add_argument("--shapes", required=True, help="round, convex or nonconvex")
     p.add_argument("--out", required=True, type=Path)
     p.add_argument("--count", type=int, default=CONVEX_COUNT + NONCONVEX_COUNT)

@@ -1,7 +1,7 @@
 """Fingerprints of every scene deck's outputs at the tiny preset, for refactors that must not move physics.
 
-    python -m workflows.deck_fingerprint OUT.json [--work DIR]
-    python -m workflows.deck_fingerprint --compare BEFORE.json AFTER.json
+    python -m workflows.checks.deck_fingerprint OUT.json [--work DIR]
+    python -m workflows.checks.deck_fingerprint --compare BEFORE.json AFTER.json
 
 Each deck runs serially at ``preset tiny`` with fixed variables; every output
 file except the run records (``log.lammps``, ``run.json``: wall times,
@@ -19,7 +19,7 @@ import tempfile
 from pathlib import Path
 
 from postprocess.io.output import write_json
-from workflows.deck_runner import run_deck
+from workflows.engines.deck_runner import run_deck
 
 # (name, deck, variables): each scene deck and validation deck at tiny
 DECKS = [

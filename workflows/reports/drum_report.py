@@ -1,7 +1,7 @@
 """Study 002's report: analyse the drum runs into results/002_drum/, draw the figures, and
 write the "Study 002" section of decks/README.md from those products.
 
-    python -m workflows.drum_report [--out out/drum] [--results results/002_drum] [--preset small]
+    python -m workflows.reports.drum_report [--out out/drum] [--results results/002_drum] [--preset small]
 
 Inputs: the repose-protocol runs ``<out>/<preset>_<shapes>/`` of decks/drum.in
 (``make study002``). Each is analysed by postprocess avalanches with the
@@ -31,15 +31,15 @@ from postprocess.drum_log import read_energy
 from postprocess.io.dump import Trajectory
 from postprocess.io.output import write_atomic, write_json
 from postprocess.plots import drum_avalanches_plot
-from workflows.deck_runner import PROJECT_ROOT
-from workflows.readme_section import replace_section
+from workflows.engines.deck_runner import PROJECT_ROOT
+from workflows.publish.readme_section import replace_section
 
 SHAPES = ("round", "convex", "nonconvex")
 # section 3.1 of the study (seeds/002_18fc46d6015d74b0.txt)
 PUBLISHED = {"round": {"phi_R": 18.7, "phi_MS": 38.42, "phi_MS_sd": 1.49},
              "convex": {"phi_R": 29.3, "phi_MS": 41.38, "phi_MS_sd": 1.9},
              "nonconvex": {"phi_R": 28.8, "phi_MS": 45.14, "phi_MS_sd": 2.26}}
-BEGIN, END = "<!-- study 002: begin (workflows/drum_report.py) -->", "<!-- study 002: end -->"
+BEGIN, END = "<!-- study 002: begin (workflows/reports/drum_report.py) -->", "<!-- study 002: end -->"
 INDEX_COLUMNS = ("shapes", "preset", "seed", "status", "angle_of_repose", "angle_of_repose_std",
                  "angle_of_marginal_stability", "angle_of_marginal_stability_std", "n_avalanches",
                  "bulk_slide_share", "wall_s", "grain_discs")
@@ -151,7 +151,7 @@ def write_index(path: Path, rows: list[dict]) -> None:
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m workflows.drum_report", description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(prog="python -m workflows.reports.drum_report", description=__doc__.splitlines()[0])
     parser.add_argument("--out", type=Path, default=PROJECT_ROOT / "out" / "drum")
     parser.add_argument("--results", type=Path, default=PROJECT_ROOT / "results" / "002_drum")
     parser.add_argument("--readme", type=Path, default=PROJECT_ROOT / "decks" / "README.md")

@@ -20,7 +20,7 @@ from postprocess.io.dump import iter_frames, read_last
 from postprocess.io.forcefile import read_force_file
 from postprocess.runout import Runout
 from postprocess.spread import Spread
-from workflows.chute_geometry import ChuteGeometry
+from workflows.geometry.chute_geometry import ChuteGeometry
 
 _LOOP = re.compile(r"^Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
 

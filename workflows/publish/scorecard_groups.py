@@ -86,7 +86,7 @@ def _groups(claim: dict, path: Path):
     return a, b
 
 
-def _row(measured, preset, scatter, verdict):
+def scorecard_row(measured, preset, scatter, verdict):
     return {"measured": measured, "preset": preset, "scatter": scatter, "verdict": verdict}
 
 
@@ -109,11 +109,11 @@ def minor_difference(claim: dict, path: Path) -> dict:
     """Agrees when the cases differ by no more than the seeds resolve, or by at most ``minor``."""
     a, b = _groups(claim, path)
     if a.n < 2 or b.n < 2:
-        return _row(None, None, None, NOT_RUN)
+        return scorecard_row(None, None, None, NOT_RUN)
     diff = _difference(claim, a, b)
     minor = claim.get("minor", 0.10)
     ok = abs(diff["z"]) <= 2 or abs(diff["d"]) <= minor * abs(a.mean)
-    return _row(diff["measured"], _preset(claim, a, b), round(diff["se"], 4), AGREES if ok else DIFFERS)
+    return scorecard_row(diff["measured"], _preset(claim, a, b), round(diff["se"], 4), AGREES if ok else DIFFERS)
 
 
 def noticeable_difference(claim: dict, path: Path) -> dict:
@@ -121,7 +121,7 @@ def noticeable_difference(claim: dict, path: Path) -> dict:
     if the claim names a ``direction``, of that sign."""
     a, b = _groups(claim, path)
     if a.n < 2 or b.n < 2:
-        return _row(None, None, None, NOT_RUN)
+        return scorecard_row(None, None, None, NOT_RUN)
     diff = _difference(claim, a, b)
     direction = claim.get("direction")
     if direction not in (None, "higher", "lower"):
@@ -134,14 +134,14 @@ def noticeable_difference(claim: dict, path: Path) -> dict:
         verdict = TREND
     else:
         verdict = DIFFERS
-    return _row(diff["measured"], _preset(claim, a, b), round(diff["se"], 4), verdict)
+    return scorecard_row(diff["measured"], _preset(claim, a, b), round(diff["se"], 4), verdict)
 
 
 def ratio_about(claim: dict, path: Path) -> dict:
     """The ratio of the two cases' means against the published factor."""
     a, b = _groups(claim, path)
     if a.n < 2 or b.n < 2 or b.mean == 0:
-        return _row(None, None, None, NOT_RUN)
+        return scorecard_row(None, None, None, NOT_RUN)
     r = a.mean / b.mean
     sd_r = abs(r) * math.hypot(a.se / a.mean, b.se / b.mean)
     published = float(claim["published_value"])
@@ -156,7 +156,7 @@ def ratio_about(claim: dict, path: Path) -> dict:
     else:
         verdict = DIFFERS
     measured = {_label(claim["a"]): round(a.mean, 4), _label(claim["b"]): round(b.mean, 4), "ratio": round(r, 3)}
-    return _row(measured, _preset(claim, a, b), round(sd_r, 3), verdict)
+    return scorecard_row(measured, _preset(claim, a, b), round(sd_r, 3), verdict)
 
 
 def _deepest_interior(claim: dict, path: Path):
@@ -190,9 +190,9 @@ def no_minimum(claim: dict, path: Path) -> dict:
     lower end group."""
     found = _deepest_interior(claim, path)
     if found is None:
-        return _row(None, None, None, NOT_RUN)
+        return scorecard_row(None, None, None, NOT_RUN)
     depth, measured, preset, scatter = found
-    return _row(measured, preset, scatter, AGREES if depth >= -2 else DIFFERS)
+    return scorecard_row(measured, preset, scatter, AGREES if depth >= -2 else DIFFERS)
 
 
 def minimum(claim: dict, path: Path) -> dict:
@@ -200,10 +200,10 @@ def minimum(claim: dict, path: Path) -> dict:
     lower end group; trend only when it lies below by less."""
     found = _deepest_interior(claim, path)
     if found is None:
-        return _row(None, None, None, NOT_RUN)
+        return scorecard_row(None, None, None, NOT_RUN)
     depth, measured, preset, scatter = found
     verdict = AGREES if depth < -2 else TREND if depth < 0 else DIFFERS
-    return _row(measured, preset, scatter, verdict)
+    return scorecard_row(measured, preset, scatter, verdict)
 
 
 RULES = {"minor_difference": minor_difference, "noticeable_difference": noticeable_difference,

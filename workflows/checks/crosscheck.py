@@ -1,6 +1,6 @@
 """LAMMPS against LIGGGHTS on the study-001 chute with its dam, from the same settled fills.
 
-    python -m workflows.crosscheck [--preset tiny|small] [--seeds 1,2,3] [--jobs 2]
+    python -m workflows.checks.crosscheck [--preset tiny|small] [--seeds 1,2,3] [--jobs 2]
                                    [--out out/crosscheck] [--fresh] [--set NAME=VALUE ...]
 
 (``make crosscheck [PRESET=tiny|small] [SEEDS=1,2,3]``.) For each seed:
@@ -12,7 +12,7 @@
    rotation/retard) and mass-proportional damping (``-var damping_model
    mass_velocity``, the damping LIGGGHTS's hooke/stiffness has);
 3. ``liggghts``: decks/liggghts/chute.liggghts from the same file, same law,
-   time step, neighbour settings and outputs (``workflows.liggghts_run``);
+   time step, neighbour settings and outputs (``workflows.engines.liggghts_run``);
 4. ``lammps_deck``: decks/chute.in from the same file with its own model
    (rotation control on, coefficient-of-restitution damping): a LAMMPS-only
    row, the distance between the cross-checked law and the study's.
@@ -45,10 +45,10 @@ from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 from postprocess.io.output import write_atomic, write_json
-from workflows import liggghts_run
-from workflows.chute_metrics import chute_metrics, loop_rate
-from workflows.deck_runner import DeckError, run_deck, snapshot_decks
-from workflows.runinfo import recorded_number
+from workflows.engines import liggghts_run
+from workflows.checks.chute_metrics import chute_metrics, loop_rate
+from workflows.engines.deck_runner import DeckError, run_deck, snapshot_decks
+from workflows.engines.runinfo import recorded_number
 
 DECK = "decks/chute.in"
 ENGINES = ("lammps", "liggghts", "lammps_deck")
@@ -227,7 +227,7 @@ def table_markdown(summary: dict, preset: str, seeds: list[int]) -> str:
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m workflows.crosscheck", description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(prog="python -m workflows.checks.crosscheck", description=__doc__.splitlines()[0])
     parser.add_argument("--preset", default="small", choices=["tiny", "small"])
     parser.add_argument("--seeds", type=parse_seeds, default=[1, 2, 3], help="comma-separated (default 1,2,3)")
     parser.add_argument("--jobs", type=int, default=2, help="runs at a time, each on one rank (default 2)")

@@ -1,6 +1,6 @@
 """ASCII STL meshes of the study-001 chute for the LIGGGHTS decks (decks/liggghts/).
 
-    python -m workflows.chute_mesh --angle 40 [--dam-thick 0.05] [--arc-tolerance 1e-6]
+    python -m workflows.geometry.chute_mesh --angle 40 [--dam-thick 0.05] [--arc-tolerance 1e-6]
                                    [--max-facet 0.05] --out DIR
 
 writes into DIR: ``bed.stl`` (incline, cylindrical transition, run-out),
@@ -11,7 +11,7 @@ dam block, a closed box) and ``meshes.json`` (the parameters, the facet
 resolution and the largest distance of the mesh from the analytic bed).
 
 Geometry comes from decks/include/chute_bed.in and chute_dam.in
-(``workflows.chute_geometry``), the same numbers the LAMMPS walls use.
+(``workflows.geometry.chute_geometry``), the same numbers the LAMMPS walls use.
 
 Resolution: the incline and the run-out are planes, cut into facets no longer
 than ``max_facet`` along the flow and across it (LIGGGHTS bins each triangle;
@@ -20,7 +20,7 @@ chords whose sagitta R (1 - cos(dphi / 2)) is at most ``arc_tolerance``
 (default 1e-6 m, 180 chords at 40 deg); a chord lies above the arc, so a ball
 on the mesh rides at most that much higher than on the LAMMPS cylinder. The
 default is finer than the geometry needs because each chord vertex is a small
-impact for a ball rolling over it (workflows/liggghts_run.py, ARC_TOLERANCE).
+impact for a ball rolling over it (workflows/engines/liggghts_run.py, ARC_TOLERANCE).
 
 Orientation: every facet's normal (right-hand rule on its vertex order, and
 the written ``facet normal``) points into the flow domain; the dam's points
@@ -39,7 +39,7 @@ from pathlib import Path
 import numpy as np
 
 from postprocess.io.output import write_atomic, write_json
-from workflows.chute_geometry import ChuteGeometry
+from workflows.geometry.chute_geometry import ChuteGeometry
 
 # The side and back walls reach this far above the top corner [m], just under
 # the box top of decks/include/chute_bed.in (z_top + 0.2; LIGGGHTS keeps
@@ -78,7 +78,7 @@ def bed_profile(geometry: ChuteGeometry, arc_tolerance: float, max_facet: float)
     return np.concatenate([incline, arc[1:], runout[1:]])
 
 
-def _grid(rows: np.ndarray) -> list:
+def grid_triangles(rows: np.ndarray) -> list:
     """Triangles of a structured grid of points rows[i][j] (i along, j across)."""
     triangles = []
     for i in range(rows.shape[0] - 1):
@@ -88,7 +88,7 @@ def _grid(rows: np.ndarray) -> list:
     return triangles
 
 
-def _oriented(triangles: list, inward: np.ndarray) -> list:
+def oriented_triangles(triangles: list, inward: np.ndarray) -> list:
     """Each triangle ordered so that its normal has a positive component along ``inward``."""
     out = []
     for a, b, c in triangles:
@@ -110,7 +110,7 @@ def chute_meshes(geometry: ChuteGeometry, dam_thick: float | None, arc_tolerance
     w = geometry.half_width
     y = -w + _split(2 * w, max_facet)
     bed_rows = np.array([[(xi, yj, zi) for yj in y] for xi, zi in zip(x, z)])
-    bed = _grid(bed_rows)
+    bed = grid_triangles(bed_rows)
 
     top = geometry.z_top + WALL_HEADROOM
     # side walls: columns on a coarse profile, reaching WALL_FOOT below the bed
@@ -120,21 +120,21 @@ def chute_meshes(geometry: ChuteGeometry, dam_thick: float | None, arc_tolerance
     for y_wall, inward in ((-w, 1.0), (w, -1.0)):
         rows = np.array([[(xi, y_wall, zi - WALL_FOOT + (top - zi + WALL_FOOT) * k / pieces)
                           for k in range(pieces + 1)] for xi, zi in zip(xs, zs_bed)])
-        sides += _oriented(_grid(rows), np.array([0.0, inward, 0.0]))
+        sides += oriented_triangles(grid_triangles(rows), np.array([0.0, inward, 0.0]))
 
     th = geometry.theta
     up_the_wall = np.array([math.sin(th), 0.0, math.cos(th)])
     corner = np.array([0.0, 0.0, geometry.z_top])
     t = -WALL_FOOT + _split(WALL_HEADROOM / math.cos(th) + WALL_FOOT, max_facet)
     back_rows = np.array([[corner + tk * up_the_wall + np.array([0.0, yj, 0.0]) for yj in y] for tk in t])
-    back = _oriented(_grid(back_rows), np.array([math.cos(th), 0.0, -math.sin(th)]))
+    back = oriented_triangles(grid_triangles(back_rows), np.array([math.cos(th), 0.0, -math.sin(th)]))
 
     zs = -WALL_FOOT + _split(END_WALL_HEIGHT + WALL_FOOT, max_facet)
     end_rows = np.array([[(geometry.x_end, yj, zk) for yj in y] for zk in zs])
-    end = _oriented(_grid(end_rows), np.array([-1.0, 0.0, 0.0]))
+    end = oriented_triangles(grid_triangles(end_rows), np.array([-1.0, 0.0, 0.0]))
 
     # the bed's normal (sin phi, 0, cos phi) points up everywhere: up is into the flow
-    meshes = {"bed": _oriented(bed, np.array([0.0, 0.0, 1.0])), "sides": sides, "back": back, "end": end}
+    meshes = {"bed": oriented_triangles(bed, np.array([0.0, 0.0, 1.0])), "sides": sides, "back": back, "end": end}
     if dam_thick is not None:
         meshes["dam"] = dam_box(geometry.dam_corners(dam_thick))
     return meshes
@@ -148,7 +148,7 @@ def dam_box(corners: np.ndarray) -> list:
     for q in faces:
         a, b, c, d = (corners[k] for k in q)
         for tri in ((a, b, c), (a, c, d)):
-            triangles += _oriented([tri], (sum(tri) / 3) - centre)
+            triangles += oriented_triangles([tri], (sum(tri) / 3) - centre)
     return triangles
 
 
@@ -208,7 +208,7 @@ def write_meshes(out: Path, angle: float, dam_thick: float | None, arc_tolerance
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m workflows.chute_mesh", description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(prog="python -m workflows.geometry.chute_mesh", description=__doc__.splitlines()[0])
     parser.add_argument("--angle", type=float, default=40.0, help="incline angle [deg] (default 40)")
     parser.add_argument("--dam-thick", type=float, default=None,
                         help="write dam.stl, the dam this thick along the flow [m]")

@@ -2,7 +2,7 @@
 
 Called by ``decks/include/run_json.in`` through LAMMPS ``shell`` (rank 0 only):
 
-    python -m workflows.runinfo OUTDIR SCENE NPROCS WALL_S
+    python -m workflows.engines.runinfo OUTDIR SCENE NPROCS WALL_S
 
 It reads ``OUTDIR/.variables.txt`` (``info variables`` output), writes
 ``OUTDIR/run.json`` under a temporary name and renames it, then removes the
@@ -48,7 +48,7 @@ def recorded_number(record: dict, name: str) -> float:
 
 def main(argv: list[str]) -> int:
     if len(argv) != 4:
-        print("usage: python -m workflows.runinfo OUTDIR SCENE NPROCS WALL_S", file=sys.stderr)
+        print("usage: python -m workflows.engines.runinfo OUTDIR SCENE NPROCS WALL_S", file=sys.stderr)
         return 2
     out, scene, nprocs, wall = Path(argv[0]), argv[1], int(argv[2]), float(argv[3])
     listing = out / ".variables.txt"

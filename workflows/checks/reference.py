@@ -1,7 +1,7 @@
 """Scene reference values with tolerances from seed scatter (tests/reference/<scene>.yaml).
 
-    python -m workflows.reference make SCENE [SCENE ...] [--seeds 1 2 3]   # regenerate, with provenance
-    python -m workflows.reference check SCENE                                # run the reference seed, compare
+    python -m workflows.checks.reference make SCENE [SCENE ...] [--seeds 1 2 3]   # regenerate, with provenance
+    python -m workflows.checks.reference check SCENE                                # run the reference seed, compare
 
 In the spirit of LAMMPS's unittest YAML files: each file holds the deck,
 its variables, the seeds measured and the one the test runs, the LAMMPS and
@@ -30,7 +30,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from workflows.deck_runner import PROJECT_ROOT, run_deck
+from workflows.engines.deck_runner import PROJECT_ROOT, run_deck
 
 REFERENCE_DIR = PROJECT_ROOT / "tests" / "reference"
 TOLERANCE_SCATTERS = 2.0
@@ -62,7 +62,7 @@ def channel_quantities(out: Path) -> dict:
 
 
 def psm_quantities(out: Path) -> dict:
-    from workflows.psm_report import summarise
+    from workflows.reports.psm_report import summarise
 
     summary = summarise(out)
     peaks = {f"peak_{name}": b["peak_normal"] for name, b in summary["buildings"].items()}
@@ -82,7 +82,7 @@ def bidisperse_quantities(out: Path) -> dict:
 
 
 def heap_quantities(out: Path, seed: int) -> dict:
-    from workflows.validation import heap_angles
+    from workflows.checks.validation import heap_angles
 
     angles = heap_angles(out, seed=seed)
     return {"angle_free": angles["free"], "angle_retarded": angles["retarded"]}
@@ -121,7 +121,7 @@ SCENES = {
 
 def measure(scene: str, seed: int, out: Path) -> dict:
     deck, variables, seed_variable, quantities = SCENES[scene]
-    if scene == "heap":    # two runs (free and retarded rotation), made by workflows.validation
+    if scene == "heap":    # two runs (free and retarded rotation), made by workflows.checks.validation
         return {k: float(v) for k, v in quantities(out, seed).items()}
     run_deck(deck, out, {**variables, seed_variable: seed}, timeout=1800)
     return {k: float(v) for k, v in quantities(out).items()}
@@ -179,7 +179,7 @@ def compare(reference: dict, measured: dict) -> list[str]:
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m workflows.reference", description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(prog="python -m workflows.checks.reference", description=__doc__.splitlines()[0])
     parser.add_argument("action", choices=["make", "check"])
     parser.add_argument("scenes", nargs="+", choices=sorted(SCENES))
     parser.add_argument("--seeds", nargs="+", type=int, default=[1, 2, 3])

@@ -15,9 +15,9 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
-from workflows.lammps_env import executable
+from workflows.engines.lammps_env import executable
 
-PROJECT_ROOT = Path(__file__).resolve().parent.parent
+PROJECT_ROOT = Path(__file__).resolve().parents[2]
 _RUNNING: set[subprocess.Popen] = set()    # this process's deck runs, for end_running_decks
 
 
@@ -135,7 +135,7 @@ def _signal(pid: int, sig: int) -> None:
 
 def end_running_decks() -> None:
     """End every deck run of this process, with its process tree (a signal handler's last act
-    before the process exits: workflows/sweep.py's pool workers)."""
+    before the process exits: workflows/sweeps/runner.py's pool workers)."""
     for proc in list(_RUNNING):
         end_process_tree(proc)
 

@@ -1,11 +1,11 @@
 """STL meshes of the wall-force check decks/liggghts/validation/plate_heap.liggghts.
 
-    python -m workflows.heap_meshes --out DIR [--nx 6 --ny 6 --nz 4 --radius 0.005]
+    python -m workflows.geometry.heap_meshes --out DIR [--nx 6 --ny 6 --nz 4 --radius 0.005]
 
 The geometry of decks/validation/plate_heap.in, closed by walls where the
 LAMMPS deck is periodic: a heap of nx x ny x nz spheres (simple cubic,
 spacing 1.02 d) on a base (z = 0) against a plate across its lower end (x in
-[0, 0.1 d], the dam's closed box of workflows/chute_mesh.py), a back wall at
+[0, 0.1 d], the dam's closed box of workflows/geometry/chute_mesh.py), a back wall at
 x = -lx, lx = 1.1 (nx + 4) d, and side walls at y = 0 and y = 1.02 ny d.
 Writes base.stl, sides.stl, back.stl and plate.stl, normals into the heap.
 """
@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from postprocess.io.output import write_atomic
-from workflows.chute_mesh import _grid, _oriented, dam_box, stl_text
+from workflows.geometry.chute_mesh import grid_triangles, oriented_triangles, dam_box, stl_text
 
 
 def heap_meshes(nx: int, ny: int, nz: int, radius: float) -> dict[str, list]:
@@ -32,20 +32,20 @@ def heap_meshes(nx: int, ny: int, nz: int, radius: float) -> dict[str, list]:
     def rect(p0, u, v):
         return np.array([[p0, p0 + v], [p0 + u, p0 + u + v]])
 
-    base = _oriented(_grid(rect(np.array([-lx, 0, 0.0]), np.array([lx + x_hi, 0, 0]),
+    base = oriented_triangles(grid_triangles(rect(np.array([-lx, 0, 0.0]), np.array([lx + x_hi, 0, 0]),
                                 np.array([0, ly, 0.0]))), np.array([0, 0, 1.0]))
     sides = []
     for y, inward in ((0.0, 1.0), (ly, -1.0)):
-        sides += _oriented(_grid(rect(np.array([-lx, y, 0.0]), np.array([lx + x_hi, 0, 0]),
+        sides += oriented_triangles(grid_triangles(rect(np.array([-lx, y, 0.0]), np.array([lx + x_hi, 0, 0]),
                                       np.array([0, 0, top]))), np.array([0, inward, 0]))
-    back = _oriented(_grid(rect(np.array([-lx, 0, 0.0]), np.array([0, ly, 0]), np.array([0, 0, top]))),
+    back = oriented_triangles(grid_triangles(rect(np.array([-lx, 0, 0.0]), np.array([0, ly, 0]), np.array([0, 0, top]))),
                      np.array([1.0, 0, 0]))
     corners = np.array([[x, y, z] for x in (0.0, 0.1 * d) for y in (0.0, ly) for z in (-0.1 * d, top)])
     return {"base": base, "sides": sides, "back": back, "plate": dam_box(corners)}
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m workflows.heap_meshes", description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(prog="python -m workflows.geometry.heap_meshes", description=__doc__.splitlines()[0])
     parser.add_argument("--nx", type=int, default=6)
     parser.add_argument("--ny", type=int, default=6)
     parser.add_argument("--nz", type=int, default=4)

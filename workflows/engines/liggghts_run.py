@@ -1,13 +1,13 @@
 """Run decks/liggghts/chute.liggghts: meshes, start file, LIGGGHTS, run.json.
 
-    python -m workflows.liggghts_run -var start_in START.data -var out DIR
+    python -m workflows.engines.liggghts_run -var start_in START.data -var out DIR
                                      [-var preset tiny|small|paper] [-var dam 1]
                                      [-var angle 40] [-var arc_tolerance 1e-6] [-var max_facet 0.05]
                                      [-var NAME VALUE ...]
 
 START.data is a settled fill written by decks/chute.in (``-var settle_only 1
 -var start_out START.data``). The runner checks the arguments, writes the
-chute's STL meshes into DIR/meshes (``workflows.chute_mesh``, same angle and
+chute's STL meshes into DIR/meshes (``workflows.geometry.chute_mesh``, same angle and
 dam; ``arc_tolerance`` [m] the largest sagitta of the transition's chords,
 default 1e-6), copies the start file into DIR/start.data with the deck's three atom
 types (LIGGGHTS 3.8's read_data cannot add types later), runs ``liggghts``
@@ -30,9 +30,9 @@ import time
 from pathlib import Path
 
 from postprocess.io.output import write_atomic, write_json
-from workflows.chute_mesh import write_meshes
+from workflows.geometry.chute_mesh import write_meshes
 
-PROJECT_ROOT = Path(__file__).resolve().parent.parent
+PROJECT_ROOT = Path(__file__).resolve().parents[2]
 DECK = "decks/liggghts/chute.liggghts"
 PRESETS = ("tiny", "small", "paper")
 # mesh types of the deck: 1 balls, 2 bed and dam, 3 side, back and end walls
@@ -43,7 +43,7 @@ ATOM_TYPES = 3
 # ball rolling over the transition came out 0.25 % slower than on the LAMMPS
 # cylinder, at 1e-6 m (180 chords) 0.02 % (decks/README.md, "Second engine")
 ARC_TOLERANCE = 1e-6
-# largest facet edge on the planes [m] (workflows/chute_mesh.py)
+# largest facet edge on the planes [m] (workflows/geometry/chute_mesh.py)
 MAX_FACET = 0.05
 _TYPES_LINE = re.compile(rb"^(\s*)(\d+)(\s+atom types\s*)$", re.MULTILINE)
 
