@@ -1,25 +1,11 @@
-/* Registers fix rotne/prager with the LAMMPS plugin loader. */
+/* Registers fix rotne/prager with LAMMPS. */
 
-#include "plugin_api.h"
 #include "fix_rotne_prager.h"
-#include "lammps_version.h"
-
-using namespace LAMMPS_NS;
-
-static Fix *rotne_prager_creator(LAMMPS *lmp, int argc, char **argv)
-{
-  return new FixRotnePrager(lmp, argc, argv);
-}
+#include "plugin_api.h"
 
 extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
 {
-  lammpsplugin_t plugin;
-  plugin.version = LAMMPS_VERSION;
-  plugin.style = "fix";
-  plugin.name = "rotne/prager";
-  plugin.info = "overdamped Rotne-Prager-Yamakawa dynamics (study 000) " GRANULAR_AVALANCHES_VERSION;
-  plugin.author = "granular-avalanches project";
-  plugin.creator.v2 = (lammpsplugin_factory2 *) &rotne_prager_creator;
-  plugin.handle = handle;
-  (*(lammpsplugin_regfunc) regfunc)(&plugin, lmp);
+  granular_avalanches::register_style<LAMMPS_NS::FixRotnePrager>(
+      regfunc, lmp, handle, "rotne/prager",
+      "overdamped Rotne-Prager-Yamakawa dynamics (study 000) " GRANULAR_AVALANCHES_VERSION);
 }

@@ -18,7 +18,7 @@ def run(cmd, **kw):
 
 
 def test_fresh_lmp_runs_a_deck_using_a_plugin_style_without_plugin_load():
-    proc = run([executable("lmp"), "-in", "tests/decks/plugin_smoke.in", "-log", "none"])
+    proc = run([executable("lmp"), "-in", "tests/plugins/plugin_smoke.in", "-log", "none"])
     assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-2000:]
     assert "fix style plugin rotation/retard" in proc.stdout
     assert "WARNING" not in proc.stdout
@@ -38,7 +38,7 @@ def test_plugin_is_built_for_the_running_lammps_version(tmp_path):
 
 def test_fresh_lmp_under_venv_mpirun_loads_plugins_on_every_rank():
     proc = run([executable("mpirun"), "-np", "2", executable("lmp"), "-in",
-                "tests/decks/plugin_smoke.in", "-log", "none"])
+                "tests/plugins/plugin_smoke.in", "-log", "none"])
     assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-2000:]
     assert "2 by 1 by 1 MPI processor grid" in proc.stdout or "1 by 2 by 1" in proc.stdout \
         or "1 by 1 by 2" in proc.stdout

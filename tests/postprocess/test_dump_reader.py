@@ -201,7 +201,7 @@ def test_missing_column_names_the_columns(tmp_path):
 def test_lammps_dumps_with_time_and_units_items(out):
     """LAMMPS writes ITEM: UNITS and ITEM: TIME ahead of ITEM: TIMESTEP (dump_modify time/units yes)."""
     from workflows.engines.deck_runner import run_deck
-    run_deck("tests/decks/dump_time.in", out)
+    run_deck("tests/postprocess/dump_time.in", out)
     assert (out / "dump.txt").read_text().startswith("ITEM: UNITS\nsi\nITEM: TIME\n")
     for name in ("dump.txt", "dump.bin"):
         frames = list(iter_frames(out / name))

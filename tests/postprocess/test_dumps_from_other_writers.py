@@ -1,8 +1,8 @@
 """postprocess on dumps written by LAMMPS decks we did not write and by LIGGGHTS (issue 12).
 
-The LAMMPS dumps are written in the test by tests/decks/pour_dumps.in (a
+The LAMMPS dumps are written in the test by tests/postprocess/pour_dumps.in (a
 pour: an empty first frame, atoms inserted in waves) and
-tests/decks/triclinic_dumps.in (every coordinate kind in a tilted box).
+tests/postprocess/triclinic_dumps.in (every coordinate kind in a tilted box).
 Each reading is compared with the same data read from one sorted text dump.
 """
 
@@ -22,7 +22,7 @@ from workflows.engines.deck_runner import run_deck
 @pytest.fixture(scope="module")
 def pour(tmp_path_factory):
     out = tmp_path_factory.mktemp("pour")
-    run_deck("tests/decks/pour_dumps.in", out)
+    run_deck("tests/postprocess/pour_dumps.in", out)
     (out / "dump.txt.zst").write_bytes(zstandard.ZstdCompressor().compress((out / "dump.txt").read_bytes()))
     return out
 
@@ -30,7 +30,7 @@ def pour(tmp_path_factory):
 @pytest.fixture(scope="module")
 def triclinic(tmp_path_factory):
     out = tmp_path_factory.mktemp("triclinic")
-    run_deck("tests/decks/triclinic_dumps.in", out)
+    run_deck("tests/postprocess/triclinic_dumps.in", out)
     return out
 
 

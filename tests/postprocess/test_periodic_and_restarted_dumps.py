@@ -75,7 +75,7 @@ def test_allow_wrapped_compares_wrapped_positions_with_one_warning(crossing, tmp
 
 
 def test_triclinic_image_flags_unwrap_like_lammps(tmp_path):
-    run_deck("tests/decks/triclinic_dumps.in", tmp_path)
+    run_deck("tests/postprocess/triclinic_dumps.in", tmp_path)
     (imaged,), (unwrapped,) = iter_frames(tmp_path / "imaged.txt"), iter_frames(tmp_path / "unwrapped.txt")
     (scaled,) = iter_frames(tmp_path / "scaled_unwrapped.txt")
     assert np.any(imaged["iy"] != 0) and np.any(imaged["iz"] != 0)

@@ -1,7 +1,7 @@
 """The chute bed of decks/include/chute_bed.in (study 001, section 3.2) is the intended surface.
 
 Frictionless balls slide from the incline over the
-cylindrical transition onto the run-out (tests/decks/chute_bed_probe.in).
+cylindrical transition onto the run-out (tests/plugins/regions/chute_bed_probe.in).
 Checked against the geometry computed here, independently of the deck:
 * every ball touches the bed with exactly one contact at every sampled step,
   across both tangent points (a bed built from overlapping pieces must not
@@ -42,7 +42,7 @@ def bed_distance(x, z, angle_deg):
 
 @pytest.mark.parametrize("angle", [40, 60])
 def test_balls_slide_over_the_bed_with_one_contact_at_one_radius(out, angle):
-    run_deck("tests/decks/chute_bed_probe.in", out, {"angle": angle, "s0": 1.2})
+    run_deck("tests/plugins/regions/chute_bed_probe.in", out, {"angle": angle, "s0": 1.2})
     frames = list(iter_frames(out / "dump.probe"))
     assert len(frames) > 1000 and all(f.natoms == 5 for f in frames)
     first, x2 = frames[0], None

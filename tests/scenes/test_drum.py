@@ -40,7 +40,7 @@ def test_a_flat_clump_on_a_tilted_plane_holds_below_and_slides_above_atan_mu(tmp
     tilt = math.degrees(math.atan(MU)) + offset
     out = tmp_path / "out"
     out.mkdir()
-    run_deck("tests/decks/drum_incline.in", out,
+    run_deck("tests/scenes/drum_incline.in", out,
              {"data": tmp_path / "clump.data", "bodies": tmp_path / "clump.rigid", "tilt": tilt,
               "kn": KN, "e": 0.3, "mu": MU, "dt": 1e-5, "t_end": 0.6})
     track = np.loadtxt(out / "track.txt")

@@ -51,7 +51,7 @@ def parse_retard(text):
 
 @pytest.mark.parametrize("cs", sorted(ROTATION))
 def test_parameter_set_builds_the_fix_and_matches_the_table(cs, out):
-    run_deck("tests/decks/cs_params.in", out, {"cs": cs})
+    run_deck("tests/scenes/cs_params.in", out, {"cs": cs})
     material = json.loads((out / "cs.json").read_text())
     sets = parse_retard((out / "retard.txt").read_text())
     for name, expected in ROTATION[cs].items():

@@ -4,7 +4,7 @@ import pytest
 
 from workflows.engines.deck_runner import run_deck
 
-DECK = "tests/decks/peratom_store_restart.in"
+DECK = "tests/plugins/common/peratom_store_restart.in"
 
 
 def test_same_width_reads_back(out):

@@ -13,8 +13,8 @@ import pytest
 from postprocess.io.dump import read_last
 from workflows.engines.deck_runner import run_deck
 
-FLOW = "tests/decks/retard_flow.in"
-BAD = "tests/decks/granular_hooke_bad_input.in"
+FLOW = "tests/plugins/rotation_retard/retard_flow.in"
+BAD = "tests/plugins/granular_hooke/granular_hooke_bad_input.in"
 
 
 def final(out):

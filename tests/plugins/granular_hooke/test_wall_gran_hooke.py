@@ -15,8 +15,8 @@ import pytest
 from postprocess.io.dump import iter_frames, read_last
 from workflows.engines.deck_runner import run_deck
 
-FLOW = "tests/decks/wall_reach_flow.in"
-BAD = "tests/decks/wall_gran_hooke_bad_input.in"
+FLOW = "tests/plugins/wall_reach/wall_reach_flow.in"
+BAD = "tests/plugins/granular_hooke/wall_gran_hooke_bad_input.in"
 WALLS = ("base", "ends", "sides", "obstacle", "roof", "twins")
 
 
@@ -46,7 +46,7 @@ def test_restart_files_keep_the_histories_as_the_stock_walls_keep_theirs(out):
         run = out / f"{walls}_{base_id}"
         run_deck(FLOW, run, {"walls": walls, "reach": 0, "steps": 15000,
                              "restart_out": str(run / "mid.restart")})
-        run_deck("tests/decks/wall_flow_continue.in", run,
+        run_deck("tests/plugins/wall_reach/wall_flow_continue.in", run,
                  {"walls": walls, "steps": 3000, "base_id": base_id, "restart_in": str(run / "mid.restart")})
         final[walls, base_id] = read_last(run / "final.dump").columns
     for column in ("x", "y", "z", "omegax", "f_ends[2]"):
@@ -62,7 +62,7 @@ def test_the_retarder_reads_the_walls_lists_to_the_same_sums(out, nprocs):
     runs = {}
     for base in ("wall/gran", "wall/gran/hooke"):
         run = out / base.replace("/", "_")
-        proc = run_deck("tests/decks/retard_flow.in", run,
+        proc = run_deck("tests/plugins/rotation_retard/retard_flow.in", run,
                         {"base": base, "settle": 3000, "steps": 500}, nprocs)
         runs[base] = read_last(run / "final.dump").columns
         listed = "wall contacts from the wall fixes' lists" in proc.output
@@ -74,9 +74,9 @@ def test_the_retarder_reads_the_walls_lists_to_the_same_sums(out, nprocs):
 
 
 @pytest.mark.parametrize("deck,variables,contact", [
-    ("tests/decks/block_rotated_probe.in", {"side": "out"}, "f_block[1]"),
-    ("tests/decks/block_rotated_probe.in", {"side": "in"}, "f_block[1]"),
-    ("tests/decks/block_row_probe.in", {}, "f_row[1]"),
+    ("tests/plugins/regions/block_rotated_probe.in", {"side": "out"}, "f_block[1]"),
+    ("tests/plugins/regions/block_rotated_probe.in", {"side": "in"}, "f_block[1]"),
+    ("tests/plugins/regions/block_row_probe.in", {}, "f_row[1]"),
 ])
 def test_the_plugin_regions_walls_skip_match_to_the_same_bits(out, deck, variables, contact):
     """block/rotated's surfaces answer for match() (common/region_contacts.h): wall/gran/hooke calls

@@ -3,13 +3,13 @@
 * block/rotated is the static form of ``region block ... rotate``: frictional
   balls on a tilted block (side out) and in one (side in), through
   wall/gran/region with history, follow the same paths as with stock
-  LAMMPS's dynamic region, to round-off (tests/decks/block_rotated_probe.in);
+  LAMMPS's dynamic region, to round-off (tests/plugins/regions/block_rotated_probe.in);
 * its ``repeat`` (a row of blocks, as decks/psm.in's matrix rows) gives the
   same paths as stock LAMMPS's intersect of the blocks' exteriors
-  (tests/decks/block_row_probe.in);
+  (tests/plugins/regions/block_row_probe.in);
 * chute/bed is the same surface as the chute's stock three-piece union:
   frictionless balls (no history, which the union restarts on each piece)
-  slide over it on the same paths (tests/decks/chute_bed_probe.in);
+  slide over it on the same paths (tests/plugins/regions/chute_bed_probe.in);
 * every bad argument stops LAMMPS with a message naming it.
 """
 
@@ -39,7 +39,7 @@ def assert_same_paths(a_frames, b_frames, contact_column, columns, tolerance):
 
 @pytest.mark.parametrize("side", ["out", "in"])
 def test_block_rotated_follows_stock_block_with_rotate(tmp_path, side):
-    static, dynamic = runs_of(tmp_path, "tests/decks/block_rotated_probe.in", "block_style",
+    static, dynamic = runs_of(tmp_path, "tests/plugins/regions/block_rotated_probe.in", "block_style",
                               ("static", "dynamic"), {"side": side})
     assert len(static) == len(dynamic) == 201
     touching = sum(float(f["f_block[1]"].sum()) for f in static)
@@ -49,7 +49,7 @@ def test_block_rotated_follows_stock_block_with_rotate(tmp_path, side):
 
 
 def test_block_rotated_repeat_follows_the_stock_intersect_of_its_copies(tmp_path):
-    row, stock = runs_of(tmp_path, "tests/decks/block_row_probe.in", "row_style", ("repeat", "intersect"))
+    row, stock = runs_of(tmp_path, "tests/plugins/regions/block_row_probe.in", "row_style", ("repeat", "intersect"))
     assert len(row) == len(stock) == 201
     # every block of the row is hit (balls rain across all three)
     hit_y = np.concatenate([f["y"][f["f_row[1]"] > 0] for f in row])
@@ -58,7 +58,7 @@ def test_block_rotated_repeat_follows_the_stock_intersect_of_its_copies(tmp_path
 
 
 def test_chute_bed_is_the_stock_union_for_frictionless_balls(tmp_path):
-    smooth, union = runs_of(tmp_path, "tests/decks/chute_bed_probe.in", "bed_style", ("smooth", "union"),
+    smooth, union = runs_of(tmp_path, "tests/plugins/regions/chute_bed_probe.in", "bed_style", ("smooth", "union"),
                             {"angle": 40, "s0": 1.2})
     assert len(smooth) == len(union) > 1000
     assert smooth[-1]["x"].min() > 1.6, "the balls must cross both tangent points (x 1.20, 1.54 m) onto the run-out"
@@ -91,7 +91,7 @@ BAD = [
 
 @pytest.mark.parametrize("style,args,message", BAD, ids=[f"{s}:{a}" for s, a, _ in BAD])
 def test_bad_region_arguments_stop_with_a_message(refused, style, args, message):
-    code, output = refused("tests/decks/region_bad_input.in", {"region_style": style, "region_args": args})
+    code, output = refused("tests/plugins/regions/region_bad_input.in", {"region_style": style, "region_args": args})
     assert code != 0
     assert message in output
     assert "region accepted" not in output
@@ -100,4 +100,4 @@ def test_bad_region_arguments_stop_with_a_message(refused, style, args, message)
 @pytest.mark.parametrize("style,args", [("chute/bed", "0 1 40 1.56 0.37 units box"),
                                         ("block/rotated", "0 1 0 1 0 1 30 0 0 0 0 1 0 side out units box")])
 def test_good_region_arguments_are_accepted(out, style, args):
-    run_deck("tests/decks/region_bad_input.in", out, {"region_style": style, "region_args": args})
+    run_deck("tests/plugins/regions/region_bad_input.in", out, {"region_style": style, "region_args": args})

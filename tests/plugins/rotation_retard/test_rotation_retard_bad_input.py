@@ -4,7 +4,7 @@ import pytest
 
 from workflows.engines.deck_runner import run_deck
 
-DECK = "tests/decks/retard_bad_input.in"
+DECK = "tests/plugins/rotation_retard/retard_bad_input.in"
 BB = "bb zeta 0 kv 0 lambda 0.1 vstart 0 vstop 0"
 BW = "bw zeta 0 kv 0 lambda 0.1 vstart 0 vstop 0"
 

@@ -4,7 +4,7 @@ pair_contacts list reads the pairs in contact that pair style granular/hooke
 wrote during the step's force call (common/pair_contact_list.h); sweep tests
 r_ij < r_i + r_j over a copy of the pair list. The list is in the pair
 loop's order, so the speed sums are added in the same order as by the sweep:
-on the same flow (tests/decks/retard_flow.in, CS5-like sets, both states,
+on the same flow (tests/plugins/rotation_retard/retard_flow.in, CS5-like sets, both states,
 wall contacts) every per-atom output and every coordinate must be the same
 to the last bit, serial and on 2 ranks.
 """
@@ -15,7 +15,7 @@ import pytest
 from dumpfile import read_last
 from workflows.engines.deck_runner import run_deck
 
-FLOW = "tests/decks/retard_flow.in"
+FLOW = "tests/plugins/rotation_retard/retard_flow.in"
 
 
 def flow(out, pair_contacts, nprocs, pair="granular_hooke", newton="on"):

@@ -10,8 +10,8 @@ import pytest
 from dumpfile import read_last
 from workflows.engines.deck_runner import run_deck
 
-WALL = "tests/decks/retard_spin_wall.in"
-CLUSTER = "tests/decks/retard_spin_cluster.in"
+WALL = "tests/plugins/rotation_retard/retard_spin_wall.in"
+CLUSTER = "tests/plugins/rotation_retard/retard_spin_cluster.in"
 FREE_BB = "bb zeta 0 kv 0 lambda inf vstart 0 vstop 0"
 DT, STEPS, OMEGA0 = 1e-6, 1000, 50.0
 

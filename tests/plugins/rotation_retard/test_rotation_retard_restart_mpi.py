@@ -1,4 +1,4 @@
-"""fix rotation/retard: restart continuity and serial/2-rank agreement (tests/decks/retard_flow.in)."""
+"""fix rotation/retard: restart continuity and serial/2-rank agreement (tests/plugins/rotation_retard/retard_flow.in)."""
 
 import numpy as np
 import pytest
@@ -6,7 +6,7 @@ import pytest
 from dumpfile import read_last
 from workflows.engines.deck_runner import run_deck
 
-FLOW = "tests/decks/retard_flow.in"
+FLOW = "tests/plugins/rotation_retard/retard_flow.in"
 COLUMNS = ("x", "y", "z", "vx", "vy", "vz", "omegax", "omegay", "omegaz")
 
 

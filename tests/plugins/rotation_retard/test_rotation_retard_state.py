@@ -13,7 +13,7 @@ def trace(path, *columns):
 
 def test_dragged_particle_switches_state_at_vstart_and_vstop(out):
     vstart, vstop = 0.2, 0.05
-    run_deck("tests/decks/retard_drag.in", out, {"vstart": vstart, "vstop": vstop})
+    run_deck("tests/plugins/rotation_retard/retard_drag.in", out, {"vstart": vstart, "vstop": vstop})
     t = trace(out / "trace.dump", "vx", "vy", "vz", "omegax", "omegay", "omegaz",
               "f_retard[2]", "f_retard[5]")
     speed = np.sqrt(t["vx"] ** 2 + t["vy"] ** 2 + t["vz"] ** 2)
@@ -36,7 +36,7 @@ def test_dragged_particle_switches_state_at_vstart_and_vstop(out):
 
 def test_wall_contact_selects_the_ball_wall_set(out):
     dt, lam_bb, lam_bw = 1e-6, 0.01, 0.001
-    run_deck("tests/decks/retard_wall_switch.in", out, {"lambda_bb": lam_bb, "lambda_bw": lam_bw})
+    run_deck("tests/plugins/rotation_retard/retard_wall_switch.in", out, {"lambda_bb": lam_bb, "lambda_bw": lam_bw})
     t = trace(out / "trace.dump", "omegax", "f_floor[1]", "f_retard[1]", "f_retard[2]",
               "f_retard[3]", "f_retard[4]")
     wall = t["f_retard[2]"][1:]

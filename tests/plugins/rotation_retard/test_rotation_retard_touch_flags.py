@@ -2,7 +2,7 @@
 
 pair_contacts touch counts the pairs the pair style itself found in contact on
 the step's force call; sweep tests r_ij < r_i + r_j over the pair list again.
-On the same flow (tests/decks/retard_flow.in, frictional, most particles in
+On the same flow (tests/plugins/rotation_retard/retard_flow.in, frictional, most particles in
 contact after the settle) every per-atom output and every coordinate must be
 the same to the last bit, serial and on 2 ranks, for both granular pair
 styles that keep touch flags in the decks' families.
@@ -14,7 +14,7 @@ import pytest
 from dumpfile import read_last
 from workflows.engines.deck_runner import run_deck
 
-FLOW = "tests/decks/retard_flow.in"
+FLOW = "tests/plugins/rotation_retard/retard_flow.in"
 STYLE = {"granular": "granular", "granular_hooke": "granular/hooke",
          "hooke_history": "gran/hooke/history"}
 
@@ -48,6 +48,6 @@ def test_auto_reads_the_touch_flags_of_pair_granular(out):
 def test_auto_sweeps_where_contacts_outlast_the_overlap(out):
     # pair granular with JKR cohesion keeps contacts beyond overlap: its flags
     # are not the overlap the fix counts, so auto sweeps and says why
-    run = run_deck("tests/decks/retard_bad_input.in", out, {"pair": "jkr"})
+    run = run_deck("tests/plugins/rotation_retard/retard_bad_input.in", out, {"pair": "jkr"})
     assert ("fix rotation/retard: pair contacts from a sweep of the pair list (pair style "
             "granular keeps contacts beyond overlap)") in run.output

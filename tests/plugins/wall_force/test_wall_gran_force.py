@@ -1,7 +1,7 @@
 """compute wall/gran/force (lammps_plugins/wall_force) against stock LAMMPS's compute reduce sum.
 
 Balls settle on a wall/gran floor between wall/gran/region sides
-(tests/decks/wall_force_probe.in); every 200th step the plugin's force on
+(tests/plugins/wall_force/wall_force_probe.in); every 200th step the plugin's force on
 each wall, and stock ``compute reduce sum`` of the wall's contact forces with
 its sign turned, are written side by side at full precision. They must be
 equal to the last bit, serial and on two ranks, for the whole group and for
@@ -26,7 +26,7 @@ def forces(out):
 # walls hooke: fix wall/gran/hooke's lists of its atoms in contact are summed
 @pytest.mark.parametrize("nprocs,walls", [(1, "stock"), (2, "stock"), (1, "hooke"), (2, "hooke")])
 def test_the_plugin_sums_the_walls_as_stock_compute_reduce_does(tmp_path, nprocs, walls):
-    run_deck("tests/decks/wall_force_probe.in", tmp_path, {"walls": walls}, nprocs=nprocs)
+    run_deck("tests/plugins/wall_force/wall_force_probe.in", tmp_path, {"walls": walls}, nprocs=nprocs)
     table = forces(tmp_path)
     assert table.shape == (101, 18)    # steps 0, 200, ..., 20000
     # the balls load both walls (the sides through the tilted gravity) for most of the run

@@ -15,8 +15,8 @@ import pytest
 from postprocess.io.dump import read_last
 from workflows.engines.deck_runner import run_deck
 
-FLOW = "tests/decks/wall_reach_flow.in"
-BAD = "tests/decks/wall_reach_bad_input.in"
+FLOW = "tests/plugins/wall_reach/wall_reach_flow.in"
+BAD = "tests/plugins/wall_reach/wall_reach_bad_input.in"
 NATOMS = 360
 
 

@@ -1,6 +1,6 @@
 """pair_style gran/walton-braun and fix wall/walton-braun (study 003's contact; Walton & Braun 1986).
 
-Against the law's closed forms (tests/decks/walton_braun_probe.in):
+Against the law's closed forms (tests/plugins/walton_braun/walton_braun_probe.in):
 * a head-on binary collision rebounds with e = sqrt(k_L / k_U), the e requested;
 * a contact driven in and out at constant speed loads along k_L and unloads
   along k_U = k_L / e^2 (pair and wall);
@@ -17,7 +17,7 @@ import pytest
 
 from workflows.engines.deck_runner import DeckError, run_deck
 
-DECK = "tests/decks/walton_braun_probe.in"
+DECK = "tests/plugins/walton_braun/walton_braun_probe.in"
 KL = 1e5
 
 
