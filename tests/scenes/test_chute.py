@@ -20,7 +20,10 @@ G = 9.81
 @pytest.mark.parametrize("nprocs", [1, 2])
 def test_tiny_chute_with_dam_produces_forces_dump_and_snapshots(out, nprocs):
     ref = load("chute")
-    run = run_deck(CHUTE, out, {"dam": 1, "t_flow": 1.3, "seed": ref["seed"]}, nprocs)
+    # on 2 ranks the slabs are balanced by neighbour counts: the deck's default there, weights
+    # by measured time, moves the cuts (and so the round-off) from one run to the next
+    variables = {"dam": 1, "t_flow": 1.3, "seed": ref["seed"], **({"balance_weight": "neigh"} if nprocs > 1 else {})}
+    run = run_deck(CHUTE, out, variables, nprocs)
     forces = read_force_file(out / "forces.txt")
     assert forces.columns == ["TimeStep", "time", "dam_fx", "dam_fy", "dam_fz"]
     assert forces["time"][-1] == pytest.approx(1.3, abs=0.006)
