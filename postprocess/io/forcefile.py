@@ -11,9 +11,14 @@ from pathlib import Path
 
 import numpy as np
 
+from postprocess.io.dump_frame import printable
+
 
 class ForceFileError(ValueError):
-    """A force file that is not a numeric table with a named header."""
+    """A force file that is not a numeric table with a named header; one printable line."""
+
+    def __init__(self, message: str):
+        super().__init__(printable(" ".join(str(message).split()), limit=10_000))
 
 
 @dataclass

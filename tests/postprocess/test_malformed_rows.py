@@ -231,6 +231,16 @@ def test_a_corrupt_compressed_stream_is_one_printable_line(tmp_path):
     assert f"{path}:" in str(error.value) or "cannot decompress its bzip2 data" in str(error.value)
 
 
+def test_a_force_file_error_is_one_printable_line(tmp_path):
+    from postprocess.io.forcefile import ForceFileError, read_force_file
+
+    path = tmp_path / "forces.txt"
+    path.write_text("# TimeStep v_fx\n1 \x1b[31m\n")
+    with pytest.raises(ForceFileError) as error:
+        read_force_file(path)
+    assert str(error.value) == f"{path}:2: '\\x1b[31m' is not a number"
+
+
 def test_control_characters_in_a_bad_line_are_escaped(tmp_path):
     path = tmp_path / "ctl.txt"
     lines = frame_lines(0, big_frame(3), "id type x y z".split())
