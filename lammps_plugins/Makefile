@@ -26,55 +26,55 @@ $(BUILD)/lammps_version.h: $(PURELIB)/lammps/liblammps.so
 COMMON_SRC := common/fix_peratom_store.cpp
 COMMON_H   := $(wildcard common/*.h)
 
-ROTATION_RETARD_SRC := rotation_retard/fix_rotation_retard.cpp rotation_retard/fix_rotation_retard_law.cpp \
-                       rotation_retard/fix_rotation_retard_sums.cpp rotation_retard/fix_rotation_retard_walls.cpp \
-                       rotation_retard/pair_touch_flags.cpp \
-                       rotation_retard/rotation_retard_plugin.cpp $(COMMON_SRC)
+ROTATION_RETARD_SRC := physics/rotation_retard/fix_rotation_retard.cpp physics/rotation_retard/fix_rotation_retard_law.cpp \
+                       physics/rotation_retard/fix_rotation_retard_sums.cpp physics/rotation_retard/fix_rotation_retard_walls.cpp \
+                       physics/rotation_retard/pair_touch_flags.cpp \
+                       physics/rotation_retard/rotation_retard_plugin.cpp $(COMMON_SRC)
 # (-fno-semantic-interposition: the pair passes' helper is then inlined, not
 # called through the PLT for every pair whose speeds are read; the contact
 # speeds' lanes, contact_speed_lanes.h, vectorised as the plugin's batched
 # contacts are, GRANULAR_HOOKE_FLAGS below: the same bits)
-$(BUILD)/rotationretardplugin.so: $(ROTATION_RETARD_SRC) rotation_retard/*.h $(COMMON_H) $(BUILD)/lammps_version.h
+$(BUILD)/rotationretardplugin.so: $(ROTATION_RETARD_SRC) physics/rotation_retard/*.h $(COMMON_H) $(BUILD)/lammps_version.h
 	$(CXX) $(CXXFLAGS) $(GRANULAR_HOOKE_FLAGS) -fno-semantic-interposition -shared -o $@.tmp $(ROTATION_RETARD_SRC) && mv $@.tmp $@
 
-ROTNE_PRAGER_SRC := rotne_prager/fix_rotne_prager.cpp rotne_prager/rotne_prager_plugin.cpp $(COMMON_SRC)
-$(BUILD)/rotnepragerplugin.so: $(ROTNE_PRAGER_SRC) rotne_prager/*.h $(COMMON_H) $(BUILD)/lammps_version.h
+ROTNE_PRAGER_SRC := physics/rotne_prager/fix_rotne_prager.cpp physics/rotne_prager/rotne_prager_plugin.cpp $(COMMON_SRC)
+$(BUILD)/rotnepragerplugin.so: $(ROTNE_PRAGER_SRC) physics/rotne_prager/*.h $(COMMON_H) $(BUILD)/lammps_version.h
 	$(CXX) $(CXXFLAGS) -O3 -march=native -fno-math-errno -fno-trapping-math -fopenmp-simd -shared -o $@.tmp $(ROTNE_PRAGER_SRC) && mv $@.tmp $@
 
-WALTON_BRAUN_SRC := walton_braun/pair_gran_walton_braun.cpp walton_braun/fix_wall_walton_braun.cpp \
-                    walton_braun/walton_braun_plugin.cpp $(COMMON_SRC)
-$(BUILD)/waltonbraunplugin.so: $(WALTON_BRAUN_SRC) walton_braun/*.h $(COMMON_H) $(BUILD)/lammps_version.h
+WALTON_BRAUN_SRC := physics/walton_braun/pair_gran_walton_braun.cpp physics/walton_braun/fix_wall_walton_braun.cpp \
+                    physics/walton_braun/walton_braun_plugin.cpp $(COMMON_SRC)
+$(BUILD)/waltonbraunplugin.so: $(WALTON_BRAUN_SRC) physics/walton_braun/*.h $(COMMON_H) $(BUILD)/lammps_version.h
 	$(CXX) $(CXXFLAGS) -O3 -shared -o $@.tmp $(WALTON_BRAUN_SRC) && mv $@.tmp $@
 
-REGIONS_SRC := regions/region_chute_bed.cpp regions/region_block_rotated.cpp regions/regions_plugin.cpp
+REGIONS_SRC := geometry/regions/region_chute_bed.cpp geometry/regions/region_block_rotated.cpp geometry/regions/regions_plugin.cpp
 # (-fno-semantic-interposition: the regions' helpers are called for every ball
 # on every step; without it each call goes through the PLT and is never
 # inlined. -march=native: ceil/floor inline as one instruction, not libm calls.)
-$(BUILD)/regionsplugin.so: $(REGIONS_SRC) regions/*.h $(COMMON_H) $(BUILD)/lammps_version.h
+$(BUILD)/regionsplugin.so: $(REGIONS_SRC) geometry/regions/*.h $(COMMON_H) $(BUILD)/lammps_version.h
 	$(CXX) $(CXXFLAGS) -O3 -march=native -fno-semantic-interposition -shared -o $@.tmp $(REGIONS_SRC) && mv $@.tmp $@
 
-WALL_FORCE_SRC := wall_force/compute_wall_gran_force.cpp wall_force/wall_force_plugin.cpp
-$(BUILD)/wallforceplugin.so: $(WALL_FORCE_SRC) wall_force/*.h $(COMMON_H) $(BUILD)/lammps_version.h
+WALL_FORCE_SRC := helpers/wall_force/compute_wall_gran_force.cpp helpers/wall_force/wall_force_plugin.cpp
+$(BUILD)/wallforceplugin.so: $(WALL_FORCE_SRC) helpers/wall_force/*.h $(COMMON_H) $(BUILD)/lammps_version.h
 	$(CXX) $(CXXFLAGS) -O3 -shared -o $@.tmp $(WALL_FORCE_SRC) && mv $@.tmp $@
 
-WALL_REACH_SRC := wall_reach/fix_wall_reach.cpp wall_reach/wall_reach_plugin.cpp
-$(BUILD)/wallreachplugin.so: $(WALL_REACH_SRC) wall_reach/*.h $(COMMON_H) $(BUILD)/lammps_version.h
+WALL_REACH_SRC := helpers/wall_reach/fix_wall_reach.cpp helpers/wall_reach/wall_reach_plugin.cpp
+$(BUILD)/wallreachplugin.so: $(WALL_REACH_SRC) helpers/wall_reach/*.h $(COMMON_H) $(BUILD)/lammps_version.h
 	$(CXX) $(CXXFLAGS) -O3 -shared -o $@.tmp $(WALL_REACH_SRC) && mv $@.tmp $@
 
-GRANULAR_HOOKE_SRC := granular_hooke/pair_granular_hooke.cpp granular_hooke/pair_granular_hooke_batch.cpp \
-                      granular_hooke/fix_wall_gran_hooke.cpp granular_hooke/fix_wall_gran_hooke_atoms.cpp \
-                      granular_hooke/granular_hooke_plugin.cpp
+GRANULAR_HOOKE_SRC := opt/granular_hooke/pair_granular_hooke.cpp opt/granular_hooke/pair_granular_hooke_batch.cpp \
+                      opt/granular_hooke/fix_wall_gran_hooke.cpp opt/granular_hooke/fix_wall_gran_hooke_atoms.cpp \
+                      opt/granular_hooke/granular_hooke_plugin.cpp
 # The contact must round as pair granular's does: no -ffast-math, and no
 # fused multiply-adds (-ffp-contract=off). The batched contacts' loop
 # (hooke_contact_batch.h) is vectorised only without errno from sqrt and
 # with IEEE non-stop arithmetic assumed (-fno-math-errno -fno-trapping-math:
 # neither changes a result); -march=native for the machine's widest lanes.
 GRANULAR_HOOKE_FLAGS := -O3 -march=native -ffp-contract=off -fno-math-errno -fno-trapping-math -fopenmp-simd
-$(BUILD)/granularhookeplugin.so: $(GRANULAR_HOOKE_SRC) granular_hooke/*.h $(COMMON_H) $(BUILD)/lammps_version.h
+$(BUILD)/granularhookeplugin.so: $(GRANULAR_HOOKE_SRC) opt/granular_hooke/*.h $(COMMON_H) $(BUILD)/lammps_version.h
 	$(CXX) $(CXXFLAGS) $(GRANULAR_HOOKE_FLAGS) -shared -o $@.tmp $(GRANULAR_HOOKE_SRC) && mv $@.tmp $@
 
 # The RPY kernels as a plain shared library, for tests against pygrpy (ctypes).
-$(BUILD)/librpykernel.so: rotne_prager/rpy_capi.cpp rotne_prager/*.h
+$(BUILD)/librpykernel.so: physics/rotne_prager/rpy_capi.cpp physics/rotne_prager/*.h
 	@mkdir -p $(BUILD)
 	g++ -std=c++17 -O3 -march=native -fno-math-errno -fno-trapping-math -fopenmp-simd -fPIC -shared -Wall -Wextra -o $@.tmp $< && mv $@.tmp $@
 
@@ -84,16 +84,16 @@ all: $(BUILD)/librpykernel.so
 # tests/plugins/test_native_kernels.py.
 NATIVE_TESTS := $(BUILD)/test_retard_law $(BUILD)/test_walton_braun_law $(BUILD)/test_rpy_blocks \
                 $(BUILD)/test_chute_bed_profile $(BUILD)/test_hooke_batch
-$(BUILD)/test_retard_law: rotation_retard/test_retard_law.cpp rotation_retard/retard_law.h common/native_test.h
-$(BUILD)/test_walton_braun_law: walton_braun/test_walton_braun_law.cpp walton_braun/walton_braun_law.h $(COMMON_H)
-$(BUILD)/test_rpy_blocks: rotne_prager/test_rpy_blocks.cpp rotne_prager/rpy_blocks.h common/native_test.h
-$(BUILD)/test_chute_bed_profile: regions/test_chute_bed_profile.cpp regions/chute_bed_profile.h common/native_test.h
+$(BUILD)/test_retard_law: physics/rotation_retard/test_retard_law.cpp physics/rotation_retard/retard_law.h common/native_test.h
+$(BUILD)/test_walton_braun_law: physics/walton_braun/test_walton_braun_law.cpp physics/walton_braun/walton_braun_law.h $(COMMON_H)
+$(BUILD)/test_rpy_blocks: physics/rotne_prager/test_rpy_blocks.cpp physics/rotne_prager/rpy_blocks.h common/native_test.h
+$(BUILD)/test_chute_bed_profile: geometry/regions/test_chute_bed_profile.cpp geometry/regions/chute_bed_profile.h common/native_test.h
 $(filter-out $(BUILD)/test_hooke_batch,$(NATIVE_TESTS)):
 	@mkdir -p $(BUILD)
 	g++ -std=c++17 -O2 -Wall -Wextra -Icommon -o $@ $<
 # the batched contacts are tested as the plugin compiles them
-$(BUILD)/test_hooke_batch: granular_hooke/test_hooke_batch.cpp granular_hooke/hooke_contact.h \
-                           granular_hooke/hooke_contact_batch.h common/native_test.h
+$(BUILD)/test_hooke_batch: opt/granular_hooke/test_hooke_batch.cpp opt/granular_hooke/hooke_contact.h \
+                           opt/granular_hooke/hooke_contact_batch.h common/native_test.h
 	@mkdir -p $(BUILD)
 	g++ -std=c++17 -Wall -Wextra $(GRANULAR_HOOKE_FLAGS) -Icommon -o $@ $<
 

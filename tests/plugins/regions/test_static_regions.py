@@ -1,4 +1,4 @@
-"""region chute/bed and region block/rotated (lammps_plugins/regions) against stock LAMMPS.
+"""region chute/bed and region block/rotated (lammps_plugins/geometry/regions) against stock LAMMPS.
 
 * block/rotated is the static form of ``region block ... rotate``: frictional
   balls on a tilted block (side out) and in one (side in), through

@@ -1,4 +1,4 @@
-"""compute wall/gran/force (lammps_plugins/wall_force) against stock LAMMPS's compute reduce sum.
+"""compute wall/gran/force (lammps_plugins/helpers/wall_force) against stock LAMMPS's compute reduce sum.
 
 Balls settle on a wall/gran floor between wall/gran/region sides
 (tests/plugins/wall_force/wall_force_probe.in); every 200th step the plugin's force on

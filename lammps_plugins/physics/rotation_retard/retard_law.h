@@ -7,7 +7,7 @@
  *
  * plus the sliding/rolling hysteresis on the relative speed (v_sr, v_rs).
  * This header knows nothing of LAMMPS so the law can be tested alone
- * (rotation_retard/test_retard_law.cpp). Conventions for the infinite and
+ * (physics/rotation_retard/test_retard_law.cpp). Conventions for the infinite and
  * zero values of the study's tables are fixed here and documented in
  * doc/fix_rotation_retard.rst. */
 
