@@ -151,6 +151,7 @@ def _analyse(args):
 
 
 def _info(args):
+    _check_output_folders(args)
     frames = _Frames(Trajectory(args.files), progress=False)
     count = empty = 0
     atoms, steps, times = [], [], []
@@ -180,8 +181,6 @@ def _info(args):
         "time_last": times[-1] if timed else None,
     }
     if args.json:
-        if not args.json.parent.is_dir():
-            raise DumpFormatError(f"{args.json}: its folder does not exist")
         output.write_json(args.json, summary)
     span = str(summary["atoms_min"]) if summary["atoms_min"] == summary["atoms_max"] \
         else f"{summary['atoms_min']}..{summary['atoms_max']}"
@@ -224,13 +223,8 @@ def _write(args, results, header, rows, plot):
         outputs.append((args.csv, lambda p: output.write_csv(p, header, rows)))
     if getattr(args, "plot", None):
         outputs.append((args.plot, plot))
-    for path, _ in outputs:
-        if not path.parent.is_dir():
-            raise DumpFormatError(f"{path}: its folder does not exist")
-    for path, writer in outputs:
+    for path, writer in outputs:    # their folders were checked before any input was read
         writer(path)
-
-
 
 
 def _one_line_warning(message, category, filename, lineno, file=None, line=None):

@@ -7,6 +7,8 @@ import warnings
 
 import numpy as np
 
+from postprocess.io.dump_frame import WrappedCoordinatesError
+
 
 def frame_dimension(frame) -> int:
     """2 when every z is the same (LAMMPS writes z = 0 in 2-D runs), else 3."""
@@ -60,8 +62,6 @@ class WrappedPositionsWarning(UserWarning):
 def unwrapped_positions(frame, axis: str, allow_wrapped: bool, warned: set, who: str) -> np.ndarray:
     """``frame.unwrapped(axis)``; with ``allow_wrapped``, the wrapped positions where the dump has
     nothing to unwrap by, warning once per axis (``warned`` holds the axes warned about)."""
-    from postprocess.io.dump_frame import WrappedCoordinatesError
-
     try:
         return frame.unwrapped(axis)
     except WrappedCoordinatesError as exc:

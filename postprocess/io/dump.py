@@ -44,8 +44,8 @@ from postprocess.io.dump_binary import _binary_frames, has_magic
 from postprocess.io.dump_binary import first_timestep as _binary_first_timestep
 from postprocess.io.dump_frame import DumpFormatError, Frame
 from postprocess.io.dump_text import _text_frames
-from postprocess.io.restart_join import same_frame
 from postprocess.io.dump_text import first_timestep as _text_first_timestep
+from postprocess.io.restart_join import same_frame
 
 __all__ = ["DumpFormatError", "Frame", "RepeatedFrameWarning", "Trajectory", "first_timestep", "is_binary",
            "iter_frames", "read_last", "same_frame", "to_universe"]

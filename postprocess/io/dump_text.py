@@ -114,11 +114,12 @@ class _ByteSource:
         return self.first_bytes
 
     def frame_rows(self, nrows: int, ncols: int, text: np.ndarray, threads: int | None = None):
-        """Parse the next ``nrows`` rows of ``ncols`` values.
+        """Parse the next ``nrows`` rows of ``ncols`` values into a (ncols, nrows) table.
 
         Returns ``(table, end)`` with the buffer still holding the rows up to
-        ``end``, or ``(fault, None)`` where ``fault`` is the first faulty
-        row; raises :class:`EOFError` (lines found) when the file ends first.
+        ``end``, or ``(None, fault)`` where ``fault`` is the first faulty
+        row (a fastparse.RowFault); raises :class:`EOFError` (lines found)
+        when the file ends first.
         """
         table = np.empty((ncols, nrows), dtype=np.float64)
         first = self.buf.find(b"\n", self.pos)
@@ -138,7 +139,7 @@ class _ByteSource:
                     pass
                 continue
             if isinstance(end, fastparse.RowFault):
-                return end, None
+                return None, end
             return table, end
 
     def text_values(self, end: int, nrows: int, columns: list[int]) -> dict[int, np.ndarray]:
@@ -182,15 +183,21 @@ def _expect(source: _ByteSource, prefix: bytes) -> bytes:
     return line
 
 
-def _not_a_dump(source: _ByteSource, found: bytes) -> DumpFormatError:
-    """What the file is instead, in one printable line: its first bytes when they are not text."""
-    inside = f" ({source.compression} data)" if source.compression else ""
+def _binary_content(source: _ByteSource) -> DumpFormatError | None:
+    """For content that is not text: an error naming its first bytes, in one printable line."""
     head = source.head()
-    if any(b < 9 or 13 < b < 32 or b > 126 for b in head):
-        return DumpFormatError(f"{source.path}: not a LAMMPS text dump{inside}; starts with bytes "
-                               f"{' '.join(f'{b:02x}' for b in head)}")
-    return DumpFormatError(f"{source.path}:{source.lineno}: expected 'ITEM: TIMESTEP'{inside}, found "
-                           f"'{printable(found.strip())}'")
+    if not any(b < 9 or 13 < b < 32 or b > 126 for b in head):
+        return None
+    inside = f" ({source.compression} data)" if source.compression else ""
+    return DumpFormatError(f"{source.path}: not a LAMMPS text dump{inside}; starts with bytes "
+                           f"{' '.join(f'{b:02x}' for b in head)}")
+
+
+def _not_a_dump(source: _ByteSource, found: bytes) -> DumpFormatError:
+    """What the file is instead of a dump: its first bytes when they are not text, else its first line."""
+    inside = f" ({source.compression} data)" if source.compression else ""
+    return _binary_content(source) or DumpFormatError(
+        f"{source.path}:{source.lineno}: expected 'ITEM: TIMESTEP'{inside}, found '{printable(found.strip())}'")
 
 
 class _ColumnKinds:
@@ -235,7 +242,7 @@ def _text_frames(path: Path, threads: int | None = None) -> Iterator[Frame]:
             if not head.startswith(b"ITEM: TIMESTEP"):
                 if frames == 0 and source.lineno <= 1:
                     raise _not_a_dump(source, head)
-                raise DumpFormatError(_after_frame_message(path, source.lineno, head, frames, previous))
+                raise DumpFormatError(_after_frame_message(path, source.lineno, head, previous))
             step = _ints(source, "a timestep")
             if len(step) != 1:
                 raise DumpFormatError(f"{path}:{source.lineno}: expected one timestep value")
@@ -284,9 +291,9 @@ def _read_rows(source: _ByteSource, kinds: _ColumnKinds, names: list[str], natom
         except EOFError as exc:
             raise DumpFormatError(f"{path}:{first_line + exc.args[0]}: file ends inside the frame at "
                                   f"step {step}, after {exc.args[0]} of its {natoms} rows") from None
-        if end is not None:
+        if table is not None:
             break
-        fault, line = table, first_line + table.row
+        fault, line = end, first_line + end.row
         row = source.line_at(fault.offset)
         if row.startswith(b"ITEM:"):
             raise DumpFormatError(f"{path}:{line}: the frame at step {step} has {fault.row} rows, "
@@ -328,7 +335,7 @@ def _all_numbers(values: np.ndarray) -> bool:
     return True
 
 
-def _after_frame_message(path: Path, lineno: int, found: bytes, frames: int, previous) -> str:
+def _after_frame_message(path: Path, lineno: int, found: bytes, previous) -> str:
     """The next frame should start here; say when the line looks like a surplus row."""
     message = f"{path}:{lineno}: expected 'ITEM: TIMESTEP', found '{printable(found.strip())}'"
     if previous is not None and found.split()[:1] and not found.startswith(b"ITEM"):
@@ -341,22 +348,17 @@ def first_timestep(path: Path) -> int:
     """The TIMESTEP of a text dump's first frame, reading only its first lines."""
     source = _ByteSource(path)
     try:
-        first = None
         for count in range(8):    # UNITS and TIME items may come first
             line = source.readline()
             if line is None:
                 if count == 0:
                     raise DumpFormatError(f"{path}: empty file, no frames")
                 break
-            first = line if first is None else first
             if line.startswith(b"ITEM: TIMESTEP"):
                 step = _ints(source, "a timestep")
                 if len(step) == 1:
                     return step[0]
                 break
-        error = _not_a_dump(source, first or b"")
-        if "starts with bytes" in str(error):
-            raise error
-        raise DumpFormatError(f"{path}: no 'ITEM: TIMESTEP' at its start; not a LAMMPS text dump")
+        raise _binary_content(source) or DumpFormatError(f"{path}: no 'ITEM: TIMESTEP' at its start; not a LAMMPS text dump")
     finally:
         source.close()

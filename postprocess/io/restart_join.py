@@ -50,7 +50,6 @@ def same_frame(a: Frame, b: Frame) -> bool:
                 shift = np.round((pb - pa) / length) * length
             if not np.all(np.abs(pa + shift - pb) <= tolerance):
                 return False
-        if image in a.columns and axis not in a.columns and axis + "s" not in a.columns:
-            continue    # image flags alone, with no wrapped position: compared exactly below
-        compared.add(image)
+        if image in a.columns and (axis in a.columns or axis + "s" in a.columns):
+            compared.add(image)    # checked above, with the wrapped positions it shifts
     return all(np.array_equal(a.columns[k], b.columns[k], equal_nan=True) for k in a.columns if k not in compared)

@@ -148,8 +148,9 @@ long ga_parse_frame(const char *buf, long len, int at_eof, double *out, long nro
   if (parts == 1) {
     parse(0, 0);
   } else {
+    // a part's first row needs the lines of the parts before it, not its own
     std::vector<std::thread> pool;
-    for (int k = 1; k < parts; ++k) pool.emplace_back(count, k);
+    for (int k = 1; k < parts - 1; ++k) pool.emplace_back(count, k);
     count(0);
     for (auto &t : pool) t.join();
     pool.clear();
