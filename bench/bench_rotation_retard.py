@@ -7,7 +7,7 @@ timed: CS5's rows (only the ball-wall set reads speeds) and a worst case in
 which both sets read the relative and shear speeds, each with the pair
 contacts read from the pair style's touch flags (pair_contacts touch, the
 default) and swept by the fix itself (pair_contacts sweep); then both sets on
-the plugin pair granular/hooke and wall fix wall/gran/hooke, the decks'
+the plugin pair granular/opt and wall fix wall/gran/opt, the decks'
 styles, with the contacts from their lists of the pairs and of the atoms
 in contact (pair_contacts list), against a baseline of those styles
 without the fix.
@@ -38,13 +38,13 @@ SETS = {
 }
 # each set with the pair contacts from the pair style's touch flags (the
 # default) and from the fix's own sweep of the pair list (the same contacts),
-# on stock gran/hooke/history; and on the plugin pair granular/hooke (the
+# on stock gran/hooke/history; and on the plugin pair granular/opt (the
 # decks' pair style), whose list of the pairs in contact the fix reads
 # (pair_contacts list), against its own baseline without the fix
-BASELINES = {"hooke_history": "without fix", "granular_hooke": "without fix, granular/hooke"}
+BASELINES = {"hooke_history": "without fix", "granular_opt": "without fix, granular/opt"}
 CASES = {f"{name}{label}": ("hooke_history", f"{rows} pair_contacts {how}")
          for name, rows in SETS.items() for label, how in (("", "touch"), (", sweep", "sweep"))}
-CASES |= {f"{name}, granular/hooke list": ("granular_hooke", f"{rows} pair_contacts list")
+CASES |= {f"{name}, granular/opt list": ("granular_opt", f"{rows} pair_contacts list")
           for name, rows in SETS.items()}
 
 

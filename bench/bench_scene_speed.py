@@ -22,7 +22,7 @@ on top of ``--set``, in the same run: the cost of one part is the change in
 loop time when a variant removes or replaces it (the profile table of issue
 17), e.g.
 
-    --variant stock-regions:bed_style=union,block_style=dynamic
+    --variant stock:accel=off
     --variant no-retard:retard=0 --variant no-images:snap_dt=100
 """
 

@@ -11,10 +11,15 @@ CXXFLAGS := -std=c++17 -O2 -fPIC -DLAMMPS_SMALLBIG -Wall -Wextra -Wno-unused-par
             -Icommon -I$(LMPINC) -I$(VENV)/include -I$(BUILD)
 
 PLUGINS := $(BUILD)/rotationretardplugin.so $(BUILD)/rotnepragerplugin.so $(BUILD)/waltonbraunplugin.so \
-           $(BUILD)/regionsplugin.so $(BUILD)/wallforceplugin.so $(BUILD)/granularhookeplugin.so \
+           $(BUILD)/regionsplugin.so $(BUILD)/wallforceplugin.so $(BUILD)/granularoptplugin.so \
            $(BUILD)/wallreachplugin.so
 
-all: $(PLUGINS)
+all: $(PLUGINS) prune
+
+# LAMMPS loads every *plugin.so in the folder: one a renamed style left behind
+# would register its old names next to the new ones.
+prune:
+	@for f in $(BUILD)/*plugin.so; do case " $(PLUGINS) " in *" $$f "*) ;; *) if [ -e "$$f" ]; then echo "removing stale $$f"; rm -f "$$f"; fi;; esac; done
 
 # LAMMPS compares this string with its own; take it from the installed lmp.
 $(BUILD)/lammps_version.h: $(PURELIB)/lammps/liblammps.so
@@ -33,9 +38,9 @@ ROTATION_RETARD_SRC := physics/rotation_retard/fix_rotation_retard.cpp physics/r
 # (-fno-semantic-interposition: the pair passes' helper is then inlined, not
 # called through the PLT for every pair whose speeds are read; the contact
 # speeds' lanes, contact_speed_lanes.h, vectorised as the plugin's batched
-# contacts are, GRANULAR_HOOKE_FLAGS below: the same bits)
+# contacts are, GRANULAR_OPT_FLAGS below: the same bits)
 $(BUILD)/rotationretardplugin.so: $(ROTATION_RETARD_SRC) physics/rotation_retard/*.h $(COMMON_H) $(BUILD)/lammps_version.h
-	$(CXX) $(CXXFLAGS) $(GRANULAR_HOOKE_FLAGS) -fno-semantic-interposition -shared -o $@.tmp $(ROTATION_RETARD_SRC) && mv $@.tmp $@
+	$(CXX) $(CXXFLAGS) $(GRANULAR_OPT_FLAGS) -fno-semantic-interposition -shared -o $@.tmp $(ROTATION_RETARD_SRC) && mv $@.tmp $@
 
 ROTNE_PRAGER_SRC := physics/rotne_prager/fix_rotne_prager.cpp physics/rotne_prager/rotne_prager_plugin.cpp $(COMMON_SRC)
 $(BUILD)/rotnepragerplugin.so: $(ROTNE_PRAGER_SRC) physics/rotne_prager/*.h $(COMMON_H) $(BUILD)/lammps_version.h
@@ -61,17 +66,17 @@ WALL_REACH_SRC := helpers/wall_reach/fix_wall_reach.cpp helpers/wall_reach/wall_
 $(BUILD)/wallreachplugin.so: $(WALL_REACH_SRC) helpers/wall_reach/*.h $(COMMON_H) $(BUILD)/lammps_version.h
 	$(CXX) $(CXXFLAGS) -O3 -shared -o $@.tmp $(WALL_REACH_SRC) && mv $@.tmp $@
 
-GRANULAR_HOOKE_SRC := opt/granular_hooke/pair_granular_hooke.cpp opt/granular_hooke/pair_granular_hooke_batch.cpp \
-                      opt/granular_hooke/fix_wall_gran_hooke.cpp opt/granular_hooke/fix_wall_gran_hooke_atoms.cpp \
-                      opt/granular_hooke/granular_hooke_plugin.cpp
+GRANULAR_OPT_SRC := opt/granular/pair_granular_opt.cpp opt/granular/pair_granular_opt_batch.cpp \
+                      opt/granular/fix_wall_gran_opt.cpp opt/granular/fix_wall_gran_opt_atoms.cpp \
+                      opt/granular/granular_opt_plugin.cpp
 # The contact must round as pair granular's does: no -ffast-math, and no
 # fused multiply-adds (-ffp-contract=off). The batched contacts' loop
-# (hooke_contact_batch.h) is vectorised only without errno from sqrt and
+# (contact_law_batch.h) is vectorised only without errno from sqrt and
 # with IEEE non-stop arithmetic assumed (-fno-math-errno -fno-trapping-math:
 # neither changes a result); -march=native for the machine's widest lanes.
-GRANULAR_HOOKE_FLAGS := -O3 -march=native -ffp-contract=off -fno-math-errno -fno-trapping-math -fopenmp-simd
-$(BUILD)/granularhookeplugin.so: $(GRANULAR_HOOKE_SRC) opt/granular_hooke/*.h $(COMMON_H) $(BUILD)/lammps_version.h
-	$(CXX) $(CXXFLAGS) $(GRANULAR_HOOKE_FLAGS) -shared -o $@.tmp $(GRANULAR_HOOKE_SRC) && mv $@.tmp $@
+GRANULAR_OPT_FLAGS := -O3 -march=native -ffp-contract=off -fno-math-errno -fno-trapping-math -fopenmp-simd
+$(BUILD)/granularoptplugin.so: $(GRANULAR_OPT_SRC) opt/granular/*.h $(COMMON_H) $(BUILD)/lammps_version.h
+	$(CXX) $(CXXFLAGS) $(GRANULAR_OPT_FLAGS) -shared -o $@.tmp $(GRANULAR_OPT_SRC) && mv $@.tmp $@
 
 # The RPY kernels as a plain shared library, for tests against pygrpy (ctypes).
 $(BUILD)/librpykernel.so: physics/rotne_prager/rpy_capi.cpp physics/rotne_prager/*.h
@@ -83,19 +88,19 @@ all: $(BUILD)/librpykernel.so
 # Native tests of the kernels (no LAMMPS), on common/native_test.h; run by
 # tests/plugins/test_native_kernels.py.
 NATIVE_TESTS := $(BUILD)/test_retard_law $(BUILD)/test_walton_braun_law $(BUILD)/test_rpy_blocks \
-                $(BUILD)/test_chute_bed_profile $(BUILD)/test_hooke_batch
+                $(BUILD)/test_chute_bed_profile $(BUILD)/test_contact_law_batch
 $(BUILD)/test_retard_law: physics/rotation_retard/test_retard_law.cpp physics/rotation_retard/retard_law.h common/native_test.h
 $(BUILD)/test_walton_braun_law: physics/walton_braun/test_walton_braun_law.cpp physics/walton_braun/walton_braun_law.h $(COMMON_H)
 $(BUILD)/test_rpy_blocks: physics/rotne_prager/test_rpy_blocks.cpp physics/rotne_prager/rpy_blocks.h common/native_test.h
 $(BUILD)/test_chute_bed_profile: geometry/regions/test_chute_bed_profile.cpp geometry/regions/chute_bed_profile.h common/native_test.h
-$(filter-out $(BUILD)/test_hooke_batch,$(NATIVE_TESTS)):
+$(filter-out $(BUILD)/test_contact_law_batch,$(NATIVE_TESTS)):
 	@mkdir -p $(BUILD)
 	g++ -std=c++17 -O2 -Wall -Wextra -Icommon -o $@ $<
 # the batched contacts are tested as the plugin compiles them
-$(BUILD)/test_hooke_batch: opt/granular_hooke/test_hooke_batch.cpp opt/granular_hooke/hooke_contact.h \
-                           opt/granular_hooke/hooke_contact_batch.h common/native_test.h
+$(BUILD)/test_contact_law_batch: opt/granular/test_contact_law_batch.cpp opt/granular/contact_law.h \
+                           opt/granular/contact_law_batch.h common/native_test.h
 	@mkdir -p $(BUILD)
-	g++ -std=c++17 -Wall -Wextra $(GRANULAR_HOOKE_FLAGS) -Icommon -o $@ $<
+	g++ -std=c++17 -Wall -Wextra $(GRANULAR_OPT_FLAGS) -Icommon -o $@ $<
 
 native-tests: $(NATIVE_TESTS)
 
@@ -105,4 +110,4 @@ unit: $(NATIVE_TESTS)
 clean:
 	rm -rf $(BUILD)
 
-.PHONY: all unit native-tests clean
+.PHONY: all prune unit native-tests clean

@@ -8,7 +8,7 @@
  * reads or sets them only through a fix whose style is NEIGH_HISTORY, and
  * checks a field it can verify (the pair pointer, the atom counts) before it
  * trusts the others: physics/rotation_retard/pair_touch_flags.cpp,
- * opt/granular_hooke/pair_granular_hooke.cpp. */
+ * opt/granular/pair_granular_opt.cpp. */
 
 #ifndef GRANULAR_AVALANCHES_NEIGH_HISTORY_HEAD_H
 #define GRANULAR_AVALANCHES_NEIGH_HISTORY_HEAD_H

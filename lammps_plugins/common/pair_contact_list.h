@@ -1,4 +1,4 @@
-/* The pairs in contact that pair_style granular/hooke found on its last force
+/* The pairs in contact that pair_style granular/opt found on its last force
  * call, written in its own loop when a fix asks for them, so that fix
  * rotation/retard counts contacts without a second pass over the neighbour
  * list (issue 17: that pass, with its per-atom list pointers and a load per

@@ -5,7 +5,7 @@
  * contact at a point that match() rejects. match()'s inside() test is then
  * the same work done twice (the chute bed's nearest point, twice for every
  * ball on every step): the chute's Modify 13.0 -> 12.2 s, small, serial, the
- * whole flow (doc/fix_wall_gran_hooke.rst).
+ * whole flow (doc/fix_wall_gran_opt.rst).
  *
  * region chute/bed and region block/rotated keep the promise (their
  * surface_* functions begin with their inside() test, to the bit). LAMMPS's

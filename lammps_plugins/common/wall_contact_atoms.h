@@ -1,4 +1,4 @@
-/* The owned atoms a fix wall/gran/hooke touched on its last force call, in
+/* The owned atoms a fix wall/gran/opt or wall/gran/region/opt touched on its last force call, in
  * atom order, each once, so that fix rotation/retard counts wall contacts
  * from them instead of a pass over every atom's contact row per wall.
  *
@@ -11,6 +11,8 @@
 #define GRANULAR_AVALANCHES_WALL_CONTACT_ATOMS_H
 
 #include "lmptype.h"
+
+#include <cstring>
 
 namespace LAMMPS_NS {
 
@@ -25,6 +27,19 @@ struct WallContactAtoms {
 
   bool current(bigint now, int nlocal_now) const { return step == now && nlocal == nlocal_now; }
 };
+
+// The wall styles that hand out a WallContactAtoms (the /opt twins).
+inline bool lists_contact_atoms(const char *style)
+{
+  return std::strcmp(style, "wall/gran/opt") == 0 || std::strcmp(style, "wall/gran/region/opt") == 0;
+}
+
+// Every style with fix wall/gran's per-atom contact rows: stock and /opt.
+inline bool is_wall_gran(const char *style)
+{
+  return std::strcmp(style, "wall/gran") == 0 || std::strcmp(style, "wall/gran/region") == 0 ||
+      lists_contact_atoms(style);
+}
 
 }    // namespace LAMMPS_NS
 

@@ -28,21 +28,14 @@ def test_tiny_channel_produces_forces_and_dump(out, nprocs):
     assert run.record()["variables"]["cs"] == "cs4"
 
 
-def test_plate_force_sums_agree_to_the_bit(tmp_path):
-    """forces.txt from compute wall/gran/force (the default) and from stock compute reduce."""
-    for how in ("plugin", "reduce"):
-        run_deck(DECK, tmp_path / how, {"angle": 50, "t_flow": 0.7, "force_sum": how})
-    plugin, reduce = ((tmp_path / how / "forces.txt").read_bytes() for how in ("plugin", "reduce"))
-    assert plugin == reduce
-    assert read_force_file(tmp_path / "plugin" / "forces.txt")["plate_fx"].max() > 10.0
-
-
 @pytest.mark.parametrize("variables,message", [
     ({"preset": "huge"}, "channel: -var preset must be tiny, small or paper, got huge"),
     ({"angle": -10}, "channel: -var angle must be between 0 and 90 degrees, got -10"),
     ({"cs": "cs9"}, "channel: no case-study set decks/include/rotation/cs9.in (use cs1..cs8)"),
     ({"balance_every": -1}, "channel: -var balance_every must be >= 0, got -1"),
-    ({"force_sum": "sum"}, "channel: -var force_sum must be plugin or reduce, got sum"),
+    ({"force_sum": "reduce"}, "channel: -var force_sum is no longer read (compute wall/gran/force sums the walls)"),
+    ({"ball_pair": "granular"}, "channel: -var ball_pair is no longer read (use -var accel opt|off)"),
+    ({"accel": "on"}, "channel: -var accel must be opt or off, got on"),
 ])
 def test_bad_input_stops_before_any_run(refused, variables, message):
     code, output = refused(DECK, variables)

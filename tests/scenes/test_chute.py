@@ -20,9 +20,7 @@ G = 9.81
 @pytest.mark.parametrize("nprocs", [1, 2])
 def test_tiny_chute_with_dam_produces_forces_dump_and_snapshots(out, nprocs):
     ref = load("chute")
-    # on 2 ranks the slabs are balanced by neighbour counts: the deck's default there, weights
-    # by measured time, moves the cuts (and so the round-off) from one run to the next
-    variables = {"dam": 1, "t_flow": 1.3, "seed": ref["seed"], **({"balance_weight": "neigh"} if nprocs > 1 else {})}
+    variables = {"dam": 1, "t_flow": 1.3, "seed": ref["seed"]}
     run = run_deck(CHUTE, out, variables, nprocs)
     forces = read_force_file(out / "forces.txt")
     assert forces.columns == ["TimeStep", "time", "dam_fx", "dam_fy", "dam_fz"]
@@ -47,11 +45,11 @@ def test_tiny_chute_with_dam_produces_forces_dump_and_snapshots(out, nprocs):
 
 
 def test_tiny_chute_in_the_fixed_box_keeps_the_reference_dam_force(out):
-    """-var box fixed (the chute's bounding box, not the default box that
-    shrink-wraps the balls): the same physics but for round-off, so the
+    """-var lost warn keeps the chute's bounding box, not the default box that
+    shrink-wraps the balls: the same physics but for round-off, so the
     reference seed's dam force within the seeds' scatter."""
     ref = load("chute")
-    run_deck(CHUTE, out, {"dam": 1, "t_flow": 1.3, "seed": ref["seed"], "box": "fixed"})
+    run_deck(CHUTE, out, {"dam": 1, "t_flow": 1.3, "seed": ref["seed"], "lost": "warn"})
     dam = Impact(normal=dam_normal(40.0)).run([read_force_file(out / "forces.txt")]).results
     for name, value in (("impulse", dam["impulse_normal"]), ("time_of_peak", dam["time_of_peak"]),
                         ("peak_dam_force", dam["peak_normal"])):
@@ -67,20 +65,19 @@ def _dump_boundary(path):
 @pytest.mark.parametrize("variables,boundary", [
     ({}, ["ss", "ss", "ss"]),                                  # the default: a fitted box
     ({"lost": "warn"}, ["ff", "ff", "fm"]),                    # lost balls kept count of: the fixed box
-    ({"box": "fixed"}, ["ff", "ff", "fm"]),
 ])
 def test_the_box_is_fitted_unless_fixed_or_lost_balls_may_be_kept(out, variables, boundary):
     run_deck(CHUTE, out, {"t_flow": 0.02, "frame_dt": 0.01, **variables})
     assert _dump_boundary(out / "dump.flow") == boundary
 
 
-@pytest.mark.parametrize("box,message", [
-    ("fixed", "ERROR: Lost atoms: original 600 current"),
-    ("fit", "ERROR: Fix halt condition for fix-id ball_outside_nominal_box met on step"),
+@pytest.mark.parametrize("lost,message", [
+    ("warn", "ERROR: Lost atoms: original 600 current"),    # the chute's own box; the fill loses them all
+    ("error", "ERROR: Fix halt condition for fix-id ball_outside_nominal_box met on step"),
 ])
-def test_balls_through_too_soft_a_bed_stop_the_run_in_either_box(refused, box, message):
+def test_balls_through_too_soft_a_bed_stop_the_run_in_either_box(refused, lost, message):
     # walls 2000 times softer than the balls: the fill sinks through the bed
-    code, output = refused(CHUTE, {"t_flow": 0.5, "wall_kn_factor": 0.0005, "box": box})
+    code, output = refused(CHUTE, {"t_flow": 0.5, "wall_kn_factor": 0.0005, "lost": lost})
     assert code != 0 and message in output
 
 
@@ -164,24 +161,29 @@ def test_tiny_psm_without_matrix_has_zero_row_forces(out):
     (CHUTE, {"cap_packing": 0.9}, "chute: -var cap_packing must be in (0, 0.74], got 0.9"),
     (CHUTE, {"retard": 2}, "chute: -var retard must be 0 or 1, got 2"),
     (CHUTE, {"settle_only": 3}, "chute: -var settle_only must be 0 or 1, got 3"),
-    (CHUTE, {"force_sum": "stock"}, "chute: -var force_sum must be plugin or reduce, got stock"),
     (CHUTE, {"damping_model": "tsuji"},
      "chute: -var damping_model must be coeff_restitution or mass_velocity, got tsuji"),
     (CHUTE, {"start_in": "/nonexistent/start.data"}, "chute: -var start_in /nonexistent/start.data: no such file"),
-    (CHUTE, {"box": "tight"}, "chute: -var box must be fixed or fit, got tight"),
-    (CHUTE, {"wall_fix": "fast"}, "chute: -var wall_fix must be hooke or stock, got fast"),
-    (CHUTE, {"balance_weight": "atoms"}, "chute: -var balance_weight must be none, time or neigh, got atoms"),
-    (CHUTE, {"box": "fit", "lost": "warn"},
-     "chute: -var box fit checks for lost balls by stopping the run; it needs -var lost error, got warn"),
+    (CHUTE, {"accel": "fast"}, "chute: -var accel must be opt or off, got fast"),
+    (CHUTE, {"ball_pair": "granular"}, "chute: -var ball_pair is no longer read (use -var accel opt|off)"),
+    (CHUTE, {"wall_fix": "stock"}, "chute: -var wall_fix is no longer read (use -var accel opt|off)"),
+    (CHUTE, {"box": "fixed"}, "chute: -var box is no longer read (-var lost decides it: error shrink-wraps "
+     "the box, warn or ignore keep the chute's box)"),
+    (CHUTE, {"balance_weight": "time"},
+     "chute: -var balance_weight is no longer read (fix balance weighs the balls by their neighbour counts)"),
+    (CHUTE, {"bed_style": "union"}, "chute: -var bed_style is no longer read (the bed is region chute/bed)"),
+    (CHUTE, {"retard_contacts": "sweep"}, "chute: -var retard_contacts is no longer read"),
     (PSM, {"preset": "huge"}, "psm: -var preset must be tiny, small or paper, got huge"),
     (PSM, {"angle": -5}, "psm: -var angle must be between 0 and 90 degrees, got -5"),
     (PSM, {"cs": "cs0"}, "psm: no case-study set decks/include/rotation/cs0.in (use cs5..cs8)"),
     (PSM, {"attack": 200}, "psm: -var attack must be between 20 and 160 degrees, got 200"),
     (PSM, {"psm": 3}, "psm: -var psm must be 0 or 1, got 3"),
     (PSM, {"psm_s0": 1.2}, "psm: -var psm_s0 = 1.2 m puts the matrix off the incline"),
-    (PSM, {"force_sum": "sum"}, "psm: -var force_sum must be plugin or reduce, got sum"),
-    (PSM, {"box": "fit", "lost": "ignore"},
-     "psm: -var box fit checks for lost balls by stopping the run; it needs -var lost error, got ignore"),
+    (PSM, {"force_sum": "reduce"},
+     "psm: -var force_sum is no longer read (compute wall/gran/force sums the walls)"),
+    (PSM, {"block_style": "dynamic"},
+     "psm: -var block_style is no longer read (the blocks are region block/rotated)"),
+    (PSM, {"wall_reach": 0}, "psm: -var wall_reach is no longer read"),
 ])
 def test_bad_input_stops_before_any_run(refused, deck, variables, message):
     code, output = refused(deck, variables)

@@ -11,7 +11,7 @@ from workflows.checks import validation as v
 
 
 @pytest.mark.parametrize("e", [0.2, 0.5, 0.9])
-def test_granular_hooke_restitution_equals_requested(e, out):
+def test_hooke_model_of_pair_granular_gives_the_requested_restitution(e, out):
     check = v.restitution(e, out)
     assert check.measured == pytest.approx(e, rel=0.01)
 

@@ -1,12 +1,14 @@
 """Fingerprints of every scene deck's outputs at the tiny preset, for refactors that must not move physics.
 
-    python -m workflows.checks.deck_fingerprint OUT.json [--work DIR]
+    python -m workflows.checks.deck_fingerprint OUT.json [--work DIR] [--var NAME=VALUE ...]
     python -m workflows.checks.deck_fingerprint --compare BEFORE.json AFTER.json
 
 Each deck runs serially at ``preset tiny`` with fixed variables; every output
 file except the run records (``log.lammps``, ``run.json``: wall times,
 revisions) and images is hashed (SHA-256). Two fingerprints are equal when a
 change leaves force files, dumps and result.json bit for bit the same.
+``--var`` adds a variable to every deck's, e.g. ``--var accel=off`` for the
+stock styles instead of their /opt twins (decks/include/accel.in).
 """
 
 from __future__ import annotations
@@ -38,11 +40,11 @@ DECKS = [
 SKIPPED = {"log.lammps", "run.json"}
 
 
-def fingerprint(work: Path) -> dict:
+def fingerprint(work: Path, extra: dict | None = None) -> dict:
     prints = {}
     for name, deck, variables in DECKS:
         out = work / name
-        run_deck(deck, out, variables)
+        run_deck(deck, out, {**variables, **(extra or {})})
         prints[name] = {str(p.relative_to(out)): hashlib.sha256(p.read_bytes()).hexdigest()
                         for p in sorted(out.rglob("*"))
                         if p.is_file() and p.name not in SKIPPED and p.suffix not in (".jpg", ".png")}
@@ -67,7 +69,15 @@ def main(argv=None) -> int:
     parser.add_argument("output", nargs="?", type=Path)
     parser.add_argument("--work", type=Path)
     parser.add_argument("--compare", nargs=2, type=Path, metavar=("BEFORE", "AFTER"))
+    parser.add_argument("--var", action="append", default=[], metavar="NAME=VALUE",
+                        help="a variable for every deck (repeatable)")
     args = parser.parse_args(argv)
+    extra = {}
+    for item in args.var:
+        name, sep, value = item.partition("=")
+        if not sep or not name:
+            parser.error(f"--var takes NAME=VALUE, got {item!r}")
+        extra[name] = value
     if args.compare:
         before, after = (json.loads(p.read_text()) for p in args.compare)
         lines = compare(before, after)
@@ -77,7 +87,7 @@ def main(argv=None) -> int:
     if args.output is None:
         parser.error("give OUT.json or --compare BEFORE AFTER")
     with tempfile.TemporaryDirectory() as tmp:
-        write_json(args.output, fingerprint(args.work or Path(tmp)))
+        write_json(args.output, fingerprint(args.work or Path(tmp), extra))
     return 0
 
 

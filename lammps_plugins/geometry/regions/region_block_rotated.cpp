@@ -224,7 +224,7 @@ int RegBlockRotated::inside(double x, double y, double z)
 
 // Neither surface function has a contact at a point match() rejects:
 // surface_interior's first tests are inside()'s, and surface_exterior takes
-// inside()'s test itself, so fix wall/gran/hooke calls them without match()
+// inside()'s test itself, so fix wall/gran/opt calls them without match()
 // (common/region_contacts.h).
 
 int RegBlockRotated::surface_interior(double *x, double cutoff)

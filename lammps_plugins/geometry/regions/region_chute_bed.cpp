@@ -78,7 +78,7 @@ int RegChuteBed::surface_interior(double *x, double cutoff)
 
 // A ball below the bed (side out): the arc is convex seen from it (radius R).
 // Neither surface function has a contact at a point match() rejects (their
-// first test is inside()'s), so fix wall/gran/hooke calls them without it
+// first test is inside()'s), so fix wall/gran/opt calls them without it
 // (common/region_contacts.h).
 int RegChuteBed::surface_exterior(double *x, double cutoff)
 {

@@ -9,7 +9,7 @@
  * walks each wall's array once, adds only the atoms in contact, and reduces
  * every wall over the ranks in one MPI_Allreduce. The sums run over the atoms
  * in the same order as compute reduce's, so the values are the same to the
- * last bit (tests/plugins/wall_force/). A fix wall/gran/hooke keeps the list
+ * last bit (tests/plugins/wall_force/). A fix wall/gran/opt keeps the list
  * of its atoms in contact (common/wall_contact_atoms.h), in atom order: its
  * sums run over that list alone, the same atoms in the same order. */
 
@@ -57,8 +57,8 @@ void ComputeWallGranForce::init()
   for (const std::string &wall_id : wall_ids) {
     Fix *wall = modify->get_fix_by_id(wall_id);
     if (!wall) error->all(FLERR, "Compute wall/gran/force: no fix with ID {}", wall_id);
-    if (std::strncmp(wall->style, "wall/gran", 9) != 0)
-      error->all(FLERR, "Compute wall/gran/force: fix {} is {}, not wall/gran or wall/gran/region",
+    if (!is_wall_gran(wall->style))
+      error->all(FLERR, "Compute wall/gran/force: fix {} is {}, not wall/gran or wall/gran/region (or their /opt)",
                  wall_id, wall->style);
     if (!wall->peratom_flag || wall->size_peratom_cols < 4)
       error->all(FLERR, "Compute wall/gran/force: fix {} stores no contacts (give it the keyword contacts)",
@@ -67,7 +67,7 @@ void ComputeWallGranForce::init()
   }
   wall_lists.assign(walls.size(), nullptr);
   for (std::size_t w = 0; w < walls.size(); w++) {
-    if (std::strcmp(walls[w]->style, "wall/gran/hooke") != 0) continue;
+    if (!lists_contact_atoms(walls[w]->style)) continue;
     int dim = 0;
     auto *listed = static_cast<WallContactAtoms *>(walls[w]->extract("contact_atoms", dim));
     if (listed && listed->layout == WallContactAtoms::LAYOUT) wall_lists[w] = listed;

@@ -24,7 +24,7 @@ class ComputeWallGranForce : public Compute {
   std::vector<std::string> wall_ids;
   std::vector<class Fix *> walls;    // resolved in init()
   // each wall's list of its atoms in contact, where it keeps one (fix
-  // wall/gran/hooke); null otherwise
+  // wall/gran/opt); null otherwise
   std::vector<struct WallContactAtoms *> wall_lists;
   double *local;                     // this rank's sums, before the reduction
 };

@@ -170,10 +170,9 @@ void FixRotationRetard::init()
   for (const auto &wid : wall_ids) {
     Fix *wall = modify->get_fix_by_id(wid);
     if (!wall) error->all(FLERR, "Fix rotation/retard: walls names fix ID '{}', which does not exist", wid);
-    if (strcmp(wall->style, "wall/gran") != 0 && strcmp(wall->style, "wall/gran/region") != 0 &&
-        strcmp(wall->style, "wall/gran/hooke") != 0)
-      error->all(FLERR, "Fix rotation/retard: walls fix '{}' has style {}, expected wall/gran, "
-                 "wall/gran/region or wall/gran/hooke", wid, wall->style);
+    if (!is_wall_gran(wall->style))
+      error->all(FLERR, "Fix rotation/retard: walls fix '{}' has style {}, expected wall/gran or "
+                 "wall/gran/region (or their /opt)", wid, wall->style);
     if (!wall->peratom_flag || wall->size_peratom_cols < 8)
       error->all(FLERR, "Fix rotation/retard: wall fix '{}' has no per-atom contact data; add "
                  "the 'contacts' keyword to it", wid);
@@ -182,7 +181,7 @@ void FixRotationRetard::init()
   wall_lists.clear();
   for (Fix *wall : walls) {
     int dim = 0;
-    auto *listed = strcmp(wall->style, "wall/gran/hooke") == 0
+    auto *listed = lists_contact_atoms(wall->style)
         ? static_cast<WallContactAtoms *>(wall->extract("contact_atoms", dim)) : nullptr;
     if (!listed || listed->layout != WallContactAtoms::LAYOUT) {
       wall_lists.clear();
@@ -203,7 +202,7 @@ void FixRotationRetard::init()
     int dim = 0;
     auto *offered = static_cast<PairContactList *>(force->pair->extract("contact_pairs", dim));
     if (!offered)
-      why_no_list = fmt::format("pair style {} keeps no contact list (granular/hooke does, in "
+      why_no_list = fmt::format("pair style {} keeps no contact list (granular/opt does, in "
                                 "atomic systems)", force->pair_style);
     else if (offered->layout != PairContactList::LAYOUT)
       why_no_list = fmt::format("pair style {}'s contact list has layout {}, this fix reads {}",

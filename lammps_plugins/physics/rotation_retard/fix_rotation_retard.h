@@ -51,12 +51,12 @@ class FixRotationRetard : public FixPerAtomStore {
   std::vector<std::string> wall_ids;
   std::vector<Fix *> walls;
   // each wall's list of its atoms in contact, where every wall keeps one
-  // (fix wall/gran/hooke); empty otherwise
+  // (fix wall/gran/opt); empty otherwise
   std::vector<struct WallContactAtoms *> wall_lists;
   class NeighList *list;    // the sweep's own copy of the pair list (pair_contacts sweep)
 
   // Where the pair contacts come from: the pair style's list of the pairs in
-  // contact (LIST, pair granular/hooke), its touch flags (TOUCH), a sweep of
+  // contact (LIST, pair granular/opt), its touch flags (TOUCH), a sweep of
   // the pair list for overlaps (SWEEP), or the first of these that the pair
   // style offers (AUTO, the default). The counts and sums are the same.
   enum class PairContacts { AUTO, LIST, TOUCH, SWEEP };

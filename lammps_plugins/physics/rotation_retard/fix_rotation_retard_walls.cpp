@@ -122,7 +122,7 @@ __attribute__((always_inline)) inline void FixRotationRetard::add_wall_speeds(in
   s[VSHEAR] += sqrt(Contact::dot(slip, slip));
 }
 
-// Walls that list their atoms in contact (fix wall/gran/hooke): one pass
+// Walls that list their atoms in contact (fix wall/gran/opt): one pass
 // starts the sums, the wall counts and the speed flags as for an atom with
 // no wall contact, and each wall adds its listed atoms and sets their flags
 // to the ball-wall set's; the same sums as add_wall's passes, wall by wall.

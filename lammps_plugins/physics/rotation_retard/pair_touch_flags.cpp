@@ -24,7 +24,7 @@ namespace {
 // special pairs without updating their flag.)
 bool flags_mean_overlap(const char *style)
 {
-  return strcmp(style, "granular") == 0 || strcmp(style, "granular/hooke") == 0 ||
+  return strcmp(style, "granular") == 0 || strcmp(style, "granular/opt") == 0 ||
       strcmp(style, "gran/hooke/history") == 0 || strcmp(style, "gran/hertz/history") == 0;
 }
 
@@ -38,7 +38,7 @@ std::string PairTouchFlags::attach(LAMMPS *lmp)
   const char *style = lmp->force->pair_style;
   if (!flags_mean_overlap(style))
     return "pair style " + std::string(style) +
-        " is not granular, granular/hooke, gran/hooke/history or gran/hertz/history";
+        " is not granular, granular/opt, gran/hooke/history or gran/hertz/history";
   if (pair->beyond_contact) return "pair style " + std::string(style) + " keeps contacts beyond overlap";
   if (lmp->atom->molecular != Atom::ATOMIC)
     return "the system is molecular (special pairs keep stale touch flags)";

@@ -41,8 +41,8 @@ CASES = [
     (f"{BB} {BW} walls 1 nowall", {},
      "Fix rotation/retard: walls names fix ID 'nowall', which does not exist"),
     (f"{BB} {BW} walls 1 gravity", {},
-     "Fix rotation/retard: walls fix 'gravity' has style gravity, expected wall/gran, "
-     "wall/gran/region"),
+     "Fix rotation/retard: walls fix 'gravity' has style gravity, expected wall/gran or "
+     "wall/gran/region (or their /opt)"),
     (f"{BB} {BW} walls 1 wall_plain", {},
      "Fix rotation/retard: wall fix 'wall_plain' has no per-atom contact data; add the "
      "'contacts' keyword to it"),
@@ -52,10 +52,10 @@ CASES = [
      "Fix rotation/retard: pair_contacts must be auto, list, touch or sweep, got 'fast'"),
     (f"{BB} {BW} pair_contacts list", {},
      "Fix rotation/retard: pair_contacts list cannot read the pair style's contact list: pair "
-     "style granular keeps no contact list (granular/hooke does, in atomic systems)"),
+     "style granular keeps no contact list (granular/opt does, in atomic systems)"),
     (f"{BB} {BW} pair_contacts touch", {"pair": "zero"},
      "Fix rotation/retard: pair_contacts touch cannot read the pair style's touch flags: pair "
-     "style zero is not granular, granular/hooke, gran/hooke/history or gran/hertz/history"),
+     "style zero is not granular, granular/opt, gran/hooke/history or gran/hertz/history"),
     (f"{BB} {BW} pair_contacts touch", {"pair": "jkr"},
      "Fix rotation/retard: pair_contacts touch cannot read the pair style's touch flags: pair "
      "style granular keeps contacts beyond overlap"),
@@ -77,7 +77,7 @@ def test_a_contact_list_from_no_force_call_stops_the_run(refused):
     # stale on its own (error->one, no collective check each step)
     code, output = refused(DECK, {"args": f"{BB} {BW} pair_contacts list", "pair": "hooke_off"})
     assert code != 0
-    assert ("ERROR on proc 0: Fix rotation/retard: pair style granular/hooke's contact list is "
+    assert ("ERROR on proc 0: Fix rotation/retard: pair style granular/opt's contact list is "
             "not from this step's force call (is the pair style's compute turned off?); rerun "
             "with pair_contacts sweep") in output
 

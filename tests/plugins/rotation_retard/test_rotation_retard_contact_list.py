@@ -1,6 +1,6 @@
-"""fix rotation/retard: contacts from pair granular/hooke's contact list equal the pair-list sweep's.
+"""fix rotation/retard: contacts from pair granular/opt's contact list equal the pair-list sweep's.
 
-pair_contacts list reads the pairs in contact that pair style granular/hooke
+pair_contacts list reads the pairs in contact that pair style granular/opt
 wrote during the step's force call (common/pair_contact_list.h); sweep tests
 r_ij < r_i + r_j over a copy of the pair list. The list is in the pair
 loop's order, so the speed sums are added in the same order as by the sweep:
@@ -18,7 +18,7 @@ from workflows.engines.deck_runner import run_deck
 FLOW = "tests/plugins/rotation_retard/retard_flow.in"
 
 
-def flow(out, pair_contacts, nprocs, pair="granular_hooke", newton="on"):
+def flow(out, pair_contacts, nprocs, pair="granular_opt", newton="on"):
     run = run_deck(FLOW, out, {"settle": 3000, "steps": 100, "pair": pair,
                                "pair_contacts": pair_contacts, "newton": newton}, nprocs)
     return run.output, read_last(out / "final.dump")
@@ -30,7 +30,7 @@ def flow(out, pair_contacts, nprocs, pair="granular_hooke", newton="on"):
 def test_contact_list_gives_the_sweeps_contacts_bit_for_bit(out, nprocs, newton):
     log_list, listed = flow(out / "list", "list", nprocs, newton=newton)
     _, sweep = flow(out / "sweep", "sweep", nprocs, newton=newton)
-    assert "pair contacts from pair style granular/hooke's contact list" in log_list
+    assert "pair contacts from pair style granular/opt's contact list" in log_list
     # a flow with contacts, wall contacts and both states, or the match means little
     assert listed["f_retard[1]"].sum() > 100
     assert listed["f_retard[2]"].sum() > 10
@@ -40,7 +40,7 @@ def test_contact_list_gives_the_sweeps_contacts_bit_for_bit(out, nprocs, newton)
         np.testing.assert_array_equal(listed[column], sweep[column], err_msg=column)
 
 
-def test_auto_reads_the_contact_list_of_pair_granular_hooke(out):
+def test_auto_reads_the_contact_list_of_pair_granular_opt(out):
     log, _ = flow(out, "auto", 1)
-    assert "fix rotation/retard: pair contacts from pair style granular/hooke's contact list" in log
+    assert "fix rotation/retard: pair contacts from pair style granular/opt's contact list" in log
 

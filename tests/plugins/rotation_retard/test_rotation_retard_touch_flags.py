@@ -15,7 +15,7 @@ from dumpfile import read_last
 from workflows.engines.deck_runner import run_deck
 
 FLOW = "tests/plugins/rotation_retard/retard_flow.in"
-STYLE = {"granular": "granular", "granular_hooke": "granular/hooke",
+STYLE = {"granular": "granular", "granular_opt": "granular/opt",
          "hooke_history": "gran/hooke/history"}
 
 

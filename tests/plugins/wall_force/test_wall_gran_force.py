@@ -23,10 +23,10 @@ def forces(out):
     return np.loadtxt(out / "forces.txt", comments="#")[:, 1:]
 
 
-# walls hooke: fix wall/gran/hooke's lists of its atoms in contact are summed
-@pytest.mark.parametrize("nprocs,walls", [(1, "stock"), (2, "stock"), (1, "hooke"), (2, "hooke")])
-def test_the_plugin_sums_the_walls_as_stock_compute_reduce_does(tmp_path, nprocs, walls):
-    run_deck("tests/plugins/wall_force/wall_force_probe.in", tmp_path, {"walls": walls}, nprocs=nprocs)
+# accel opt: the /opt walls' lists of their atoms in contact are summed
+@pytest.mark.parametrize("nprocs,accel", [(1, "off"), (2, "off"), (1, "opt"), (2, "opt")])
+def test_the_plugin_sums_the_walls_as_stock_compute_reduce_does(tmp_path, nprocs, accel):
+    run_deck("tests/plugins/wall_force/wall_force_probe.in", tmp_path, {"accel": accel}, nprocs=nprocs)
     table = forces(tmp_path)
     assert table.shape == (101, 18)    # steps 0, 200, ..., 20000
     # the balls load both walls (the sides through the tilted gravity) for most of the run
@@ -42,7 +42,7 @@ BAD = [
     ("compute bad all wall/gran/force floor floor", "Compute wall/gran/force: fix floor is listed twice"),
     ("compute bad all wall/gran/force nowall", "Compute wall/gran/force: no fix with ID nowall"),
     ("compute bad all wall/gran/force integrate",
-     "Compute wall/gran/force: fix integrate is nve/sphere, not wall/gran or wall/gran/region"),
+     "Compute wall/gran/force: fix integrate is nve/sphere, not wall/gran or wall/gran/region (or their /opt)"),
     ("compute bad all wall/gran/force bare",
      "Compute wall/gran/force: fix bare stores no contacts (give it the keyword contacts)"),
 ]

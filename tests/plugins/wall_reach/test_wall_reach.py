@@ -6,7 +6,8 @@ touch the wall before the next build, so leaving it out changes nothing. On
 a flow that hits every kind of wall the fix knows (planes with and without a
 NULL side, a region hit from outside, a region hit from inside), every wall
 fix on its reach group must give the same trajectory and wall forces as on
-group all, serial and on 2 ranks; and so must the study-001 scenes.
+group all, serial and on 2 ranks, with the stock walls and their /opt twins.
+The study-001 decks always put their walls on reach groups.
 """
 
 import numpy as np
@@ -20,15 +21,15 @@ BAD = "tests/plugins/wall_reach/wall_reach_bad_input.in"
 NATOMS = 360
 
 
-def flow(out, reach, nprocs):
-    run_deck(FLOW, out, {"reach": reach}, nprocs)
+def flow(out, reach, nprocs, accel):
+    run_deck(FLOW, out, {"reach": reach, "accel": accel}, nprocs)
     return read_last(out / "final.dump").columns, (out / "forces.txt").read_text()
 
 
-@pytest.mark.parametrize("nprocs", [1, 2])
-def test_walls_on_reach_groups_give_the_walls_on_all_bit_for_bit(out, nprocs):
-    reached, forces_reached = flow(out / "reach", 1, nprocs)
-    everyone, forces_everyone = flow(out / "all", 0, nprocs)
+@pytest.mark.parametrize("nprocs,accel", [(1, "opt"), (2, "opt"), (1, "off")])
+def test_walls_on_reach_groups_give_the_walls_on_all_bit_for_bit(out, nprocs, accel):
+    reached, forces_reached = flow(out / "reach", 1, nprocs, accel)
+    everyone, forces_everyone = flow(out / "all", 0, nprocs, accel)
     assert reached.keys() == everyone.keys()
     for column in reached:
         np.testing.assert_array_equal(reached[column], everyone[column], err_msg=column)
@@ -41,13 +42,6 @@ def test_walls_on_reach_groups_give_the_walls_on_all_bit_for_bit(out, nprocs):
     counts = np.loadtxt(out / "reach" / "counts.txt")[:, 1:]
     assert (counts.max(axis=0) > 0).all() and (counts.min(axis=0) < NATOMS).all()
     assert counts.sum(axis=1).max() < 0.8 * NATOMS * counts.shape[1]
-
-
-@pytest.mark.parametrize("scene", ["channel", "chute", "psm"])
-def test_study_001_scenes_keep_their_numbers_bit_for_bit(scene_outputs, scene):
-    reached, everyone = (scene_outputs(scene, str(reach), {"wall_reach": reach}) for reach in (1, 0))
-    assert len(reached["dump.flow"]) > 1000
-    assert reached == everyone
 
 
 BB = "near_base zplane 0 NULL"

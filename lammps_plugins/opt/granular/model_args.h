@@ -1,6 +1,6 @@
-/* The contact model's arguments, shared by pair_coeff of pair granular/hooke
- * and fix wall/gran/hooke: pair granular's and fix wall/gran's own syntax
- * for the subset hooke_contact.h computes,
+/* The contact model's arguments, shared by pair_coeff of pair granular/opt
+ * and fix wall/gran/opt: pair granular's and fix wall/gran's own syntax
+ * for the subset contact_law.h computes,
  *
  *   hooke kn e  damping coeff_restitution|mass_velocity
  *               tangential linear_history kt xt mu
@@ -8,10 +8,10 @@
  * (damping and tangential in either order, both required), with errors that
  * name the style and the keyword. */
 
-#ifndef GRANULAR_AVALANCHES_HOOKE_ARGS_H
-#define GRANULAR_AVALANCHES_HOOKE_ARGS_H
+#ifndef GRANULAR_AVALANCHES_MODEL_ARGS_H
+#define GRANULAR_AVALANCHES_MODEL_ARGS_H
 
-#include "hooke_contact.h"
+#include "contact_law.h"
 #include "plugin_args.h"
 
 #include "error.h"
@@ -50,14 +50,14 @@ inline Model parse(LAMMPS_NS::Error *error, const std::string &what, int narg, c
       else if (strcmp(arg[iarg + 1], "mass_velocity") == 0)
         m.damping = HookeContact::MASS_VELOCITY;
       else
-        error->all(FLERR, "{}: damping must be coeff_restitution or mass_velocity, got '{}' (use "
-                   "pair_style granular for the others)", what, arg[iarg + 1]);
+        error->all(FLERR, "{}: damping must be coeff_restitution or mass_velocity, got '{}' (the "
+                   "stock style has the others: `suffix off` or -var accel off)", what, arg[iarg + 1]);
       iarg += 2;
     } else if (strcmp(arg[iarg], "tangential") == 0) {
       if (tangential) error->all(FLERR, "{}: tangential given twice", what);
       if (iarg + 4 >= narg || strcmp(arg[iarg + 1], "linear_history") != 0)
-        error->all(FLERR, "{}: tangential must be linear_history kt xt mu (use pair_style "
-                   "granular for the others)", what);
+        error->all(FLERR, "{}: tangential must be linear_history kt xt mu (the stock style has "
+                   "the others: `suffix off` or -var accel off)", what);
       m.numbers[KT] = PluginArgs::number(error, what + ": linear_history kt", arg[iarg + 2]);
       m.numbers[XT] = PluginArgs::number(error, what + ": linear_history xt", arg[iarg + 3]);
       m.numbers[MU] = PluginArgs::number(error, what + ": linear_history mu", arg[iarg + 4]);
@@ -66,8 +66,9 @@ inline Model parse(LAMMPS_NS::Error *error, const std::string &what, int narg, c
     } else if (more_follow) {
       break;
     } else {
-      error->all(FLERR, "{}: keyword '{}' is not supported (only damping and tangential; use "
-                 "pair_style granular for rolling, twisting, heat, cutoffs or limit_damping)",
+      error->all(FLERR, "{}: keyword '{}' is not supported (only damping and tangential; the "
+                 "stock style has rolling, twisting, heat, cutoffs and limit_damping: "
+                 "`suffix off` or -var accel off)",
                  what, arg[iarg]);
     }
   }

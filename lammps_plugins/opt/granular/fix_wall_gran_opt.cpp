@@ -1,4 +1,4 @@
-#include "fix_wall_gran_hooke.h"
+#include "fix_wall_gran_opt.h"
 
 #include "atom.h"
 #include "domain.h"
@@ -9,8 +9,8 @@
 #include "region.h"
 #include "update.h"
 
-#include "hooke_args.h"
-#include "hooke_contact_batch.h"
+#include "model_args.h"
+#include "contact_law_batch.h"
 
 #include <cmath>
 #include <cstring>
@@ -23,18 +23,25 @@ namespace {
 constexpr double BIG = 1.0e20;    // fix wall/gran's position of a NULL plane
 }    // namespace
 
-// fix ID group wall/gran/hooke granular hooke kn e damping D tangential linear_history kt xt mu
-//     xplane|yplane|zplane lo hi | region ID  [contacts]
-FixWallGranHooke::FixWallGranHooke(LAMMPS *lmp, int narg, char **arg) :
+// With `suffix opt` LAMMPS builds this fix for `fix ... wall/gran` and
+// `fix ... wall/gran/region` (arg[2] keeps the stock name); named directly,
+// arg[2] is the /opt name. Either way the stock style decides the wall:
+//   fix ID group wall/gran[/opt] granular hooke kn e damping D tangential
+//       linear_history kt xt mu xplane|yplane|zplane lo hi [contacts]
+//   fix ID group wall/gran/region[/opt] granular hooke ... mu region ID [contacts]
+FixWallGranOpt::FixWallGranOpt(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), idregion(nullptr), region(nullptr), slots(1), dt(0.0), ncontact(nullptr),
     walls(nullptr), history(nullptr), row_set(nullptr), slot_of(nullptr), dynamic_groups(false),
     members_nlocal(-1), batch(new HookeContact::Batch)
 {
-  const std::string what = WHAT;
+  const bool region_style = utils::strmatch(arg[2], "^wall/gran/region");
+  const std::string stock = region_style ? "wall/gran/region" : "wall/gran";
+  what = "Fix " + stock + "/opt";
+  const std::string use_stock = "(stock fix " + stock + " has it: `suffix off` before the fix, or -var accel off)";
   if (narg < 6 || strcmp(arg[3], "granular") != 0 || strcmp(arg[4], "hooke") != 0)
     error->all(FLERR, "{}: expects granular hooke kn e damping coeff_restitution|mass_velocity "
-               "tangential linear_history kt xt mu, then xplane|yplane|zplane lo hi or region ID "
-               "(use fix wall/gran or wall/gran/region for other models)", what);
+               "tangential linear_history kt xt mu, then {} {}; other models: {}", what,
+               region_style ? "region ID" : "xplane|yplane|zplane lo hi", "[contacts]", use_stock);
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
     error->all(FLERR, "{} requires atom style sphere", what);
   if (narg < 7) error->all(FLERR, "{}: hooke needs kn and e", what);
@@ -42,9 +49,11 @@ FixWallGranHooke::FixWallGranHooke(LAMMPS *lmp, int narg, char **arg) :
   coeffs = HookeArgs::coeffs(model.numbers, model.damping);
 
   int iarg = model.next;
-  if (iarg >= narg) error->all(FLERR, "{}: the wall is missing: xplane|yplane|zplane lo hi or region ID", what);
+  if (iarg >= narg)
+    error->all(FLERR, "{}: the wall is missing: {}", what, region_style ? "region ID" : "xplane|yplane|zplane lo hi");
   const char *style = arg[iarg];
-  if (strcmp(style, "xplane") == 0 || strcmp(style, "yplane") == 0 || strcmp(style, "zplane") == 0) {
+  const bool plane = strcmp(style, "xplane") == 0 || strcmp(style, "yplane") == 0 || strcmp(style, "zplane") == 0;
+  if (!region_style && plane) {
     wallstyle = style[0] - 'x';
     if (iarg + 2 >= narg) error->all(FLERR, "{}: {} needs lo and hi (a number or NULL)", what, style);
     lo = strcmp(arg[iarg + 1], "NULL") == 0 ? -BIG
@@ -55,7 +64,7 @@ FixWallGranHooke::FixWallGranHooke(LAMMPS *lmp, int narg, char **arg) :
     if (lo != -BIG && hi != BIG && lo >= hi)
       error->all(FLERR, "{}: {} lo must be below hi, got {} {}", what, style, arg[iarg + 1], arg[iarg + 2]);
     iarg += 3;
-  } else if (strcmp(style, "region") == 0) {
+  } else if (region_style && strcmp(style, "region") == 0) {
     wallstyle = REGION;
     if (iarg + 1 >= narg) error->all(FLERR, "{}: region needs a region ID", what);
     region = domain->get_region_by_id(arg[iarg + 1]);
@@ -63,9 +72,12 @@ FixWallGranHooke::FixWallGranHooke(LAMMPS *lmp, int narg, char **arg) :
     idregion = utils::strdup(arg[iarg + 1]);
     slots = region->tmax;
     iarg += 2;
+  } else if (region_style) {
+    error->all(FLERR, "{}: the wall must be region ID, got '{}'", what, style);
   } else {
-    error->all(FLERR, "{}: the wall must be xplane, yplane, zplane or region, got '{}' (zcylinder: "
-               "use fix wall/gran)", what, style);
+    error->all(FLERR, "{}: the wall must be xplane, yplane or zplane, got '{}'{}", what, style,
+               strcmp(style, "zcylinder") == 0 ? " " + use_stock
+               : strcmp(style, "region") == 0 ? " (a region wall is fix wall/gran/region's)" : "");
   }
   bool contacts = false;
   for (; iarg < narg; iarg++) {
@@ -74,7 +86,7 @@ FixWallGranHooke::FixWallGranHooke(LAMMPS *lmp, int narg, char **arg) :
       contacts = true;
     } else {
       error->all(FLERR, "{}: keyword '{}' is not supported (only contacts; wiggle, shear and "
-                 "temperature: use fix wall/gran)", what, arg[iarg]);
+                 "temperature: {})", what, arg[iarg], use_stock);
     }
   }
 
@@ -92,7 +104,7 @@ FixWallGranHooke::FixWallGranHooke(LAMMPS *lmp, int narg, char **arg) :
   for (int i = 0; i < atom->nlocal; i++) set_arrays(i);
 }
 
-FixWallGranHooke::~FixWallGranHooke()
+FixWallGranOpt::~FixWallGranOpt()
 {
   if (copymode) return;
   atom->delete_callback(id, Atom::GROW);
@@ -107,40 +119,41 @@ FixWallGranHooke::~FixWallGranHooke()
   memory->destroy(touched.atoms);
 }
 
-int FixWallGranHooke::setmask()
+int FixWallGranOpt::setmask()
 {
   return POST_FORCE;
 }
 
-void FixWallGranHooke::init()
+void FixWallGranOpt::init()
 {
   dt = update->dt;
   if (utils::strmatch(update->integrate_style, "^respa"))
-    error->all(FLERR, "{} does not support run_style respa: use fix wall/gran", WHAT);
+    error->all(FLERR, "{} does not support run_style respa: use the stock style (`suffix off` or -var accel off)", what);
   for (const char *rigid : {"^rigid", "^poems"})
     if (!modify->get_fix_by_style(rigid).empty())
-      error->all(FLERR, "{} does not support rigid bodies (their masses): use fix wall/gran", WHAT);
+      error->all(FLERR, "{} does not support rigid bodies (their masses): use the stock style (`suffix off` "
+                 "or -var accel off)", what);
   // a dynamic group (fix GROUP) may change members between rebuilds
   dynamic_groups = !modify->get_fix_by_style("^GROUP$").empty();
   members_nlocal = -1;
   if (wallstyle == REGION) {
     region = domain->get_region_by_id(idregion);
-    if (!region) error->all(FLERR, "{}: region {} does not exist", WHAT, idregion);
+    if (!region) error->all(FLERR, "{}: region {} does not exist", what, idregion);
     if (region->tmax != slots)
-      error->all(FLERR, "{}: region {} changed since the fix was defined", WHAT, idregion);
+      error->all(FLERR, "{}: region {} changed since the fix was defined", what, idregion);
     if (region->dynamic_check())
-      error->all(FLERR, "{}: region {} moves; this fix takes fixed walls (use fix wall/gran/region)",
-                 WHAT, idregion);
+      error->all(FLERR, "{}: region {} moves; this fix takes fixed walls (stock fix wall/gran/region "
+                 "moves with it: `suffix off` before the fix, or -var accel off)", what, idregion);
     region_contacts.bind(region);
   }
 }
 
-void FixWallGranHooke::setup(int vflag)
+void FixWallGranOpt::setup(int vflag)
 {
   post_force(vflag);
 }
 
-void FixWallGranHooke::reset_dt()
+void FixWallGranOpt::reset_dt()
 {
   dt = update->dt;
 }
@@ -148,12 +161,12 @@ void FixWallGranHooke::reset_dt()
 // The contact rows are cleared where they were set (fix wall/gran clears
 // every atom's row at every step, the larger part of its cost with many
 // walls and few atoms touching each).
-void FixWallGranHooke::post_force(int)
+void FixWallGranOpt::post_force(int)
 {
   const int nlocal = atom->nlocal;
   if (touched.capacity < nlocal) {
     touched.capacity = nlocal + nlocal / 2 + 64;
-    memory->grow(touched.atoms, touched.capacity, "wall/gran/hooke:touched");
+    memory->grow(touched.atoms, touched.capacity, "wall/gran/opt:touched");
   }
   touched.count = 0;
   touched.step = update->ntimestep;
@@ -169,7 +182,7 @@ void FixWallGranHooke::post_force(int)
 // rebuilt (or between runs), so the list is kept between rebuilds unless a
 // dynamic group may change it at any step. Rows set on the last step belong
 // to its members; at a rebuild every atom's flag is read.
-void FixWallGranHooke::gather_members()
+void FixWallGranOpt::gather_members()
 {
   const int nlocal = atom->nlocal;
   const bool same_atoms = neighbor->ago > 0 && !update->setupflag && !dynamic_groups &&
@@ -192,13 +205,13 @@ void FixWallGranHooke::gather_members()
   members_nlocal = nlocal;
 }
 
-void FixWallGranHooke::clear_row(int i)
+void FixWallGranOpt::clear_row(int i)
 {
   for (int m = 0; m < ROW; m++) array_atom[i][m] = 0.0;
   row_set[i] = 0;
 }
 
-void FixWallGranHooke::store_row(int i, const double *force, const double *dx)
+void FixWallGranOpt::store_row(int i, const double *force, const double *dx)
 {
   if (!row_set[i]) touched.atoms[touched.count++] = i;    // (a second region contact: once)
   double *row = array_atom[i];
@@ -216,7 +229,7 @@ void FixWallGranHooke::store_row(int i, const double *force, const double *dx)
 
 // fix wall/gran's planes (FixWallGran::post_force): the nearer of the two
 // planes, as a signed distance along the axis, one history per atom.
-void FixWallGranHooke::plane_forces()
+void FixWallGranOpt::plane_forces()
 {
   double **x = atom->x, **v = atom->v, **f = atom->f, **omega = atom->omega, **torque = atom->torque;
   const double *radius = atom->radius, *rmass = atom->rmass;
@@ -253,10 +266,10 @@ void FixWallGranHooke::plane_forces()
 // its own history, matched to the last step's by the sub-surface's index
 // (the region's match() and surface() as that fix calls them, or one call
 // where the region's style makes match() redundant: region_contacts.h).
-// The contacts are solved in batches (hooke_contact_batch.h, the scalar
+// The contacts are solved in batches (contact_law_batch.h, the scalar
 // law's bits) and added in the order found: a ball's forces only add to its
 // own rows, and no contact reads another's.
-void FixWallGranHooke::region_forces()
+void FixWallGranOpt::region_forces()
 {
   double **x = atom->x, **v = atom->v, **f = atom->f, **omega = atom->omega, **torque = atom->torque;
   const double *radius = atom->radius, *rmass = atom->rmass;
@@ -291,7 +304,7 @@ void FixWallGranHooke::region_forces()
   for (const int i : members) {
     const double radi = radius[i];
     const int nc = region_contacts.find(x[i], radi);
-    if (nc > slots) error->one(FLERR, "{}: more contacts of one ball with region {} than it allows", WHAT, idregion);
+    if (nc > slots) error->one(FLERR, "{}: more contacts of one ball with region {} than it allows", what, idregion);
     if (nc == 0) {
       ncontact[i] = 0;
       continue;
@@ -329,7 +342,7 @@ void FixWallGranHooke::region_forces()
 // FixWallGranRegion::update_contacts keeps them: a slot whose sub-surface is
 // no longer touched takes the last slot's place; a newly touched sub-surface
 // gets a new slot with a zero spring.
-void FixWallGranHooke::match_slots(int i, int nc)
+void FixWallGranOpt::match_slots(int i, int nc)
 {
   int *w = walls_of(i);
   double *h = history_of(i);
@@ -376,7 +389,7 @@ void FixWallGranHooke::match_slots(int i, int nc)
 
 // "contact_atoms": the atoms in contact on the last force call
 // (common/wall_contact_atoms.h), kept only with contacts, as the rows are.
-void *FixWallGranHooke::extract(const char *name, int &dim)
+void *FixWallGranOpt::extract(const char *name, int &dim)
 {
   dim = 0;
   if (strcmp(name, "contact_atoms") == 0 && peratom_flag) return &touched;

@@ -1,4 +1,4 @@
-#include "pair_granular_hooke.h"
+#include "pair_granular_opt.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -11,8 +11,8 @@
 #include "update.h"
 #include "utils.h"
 
-#include "hooke_args.h"
-#include "hooke_contact_batch.h"
+#include "model_args.h"
+#include "contact_law_batch.h"
 #include "neigh_history_head.h"
 #include "plugin_args.h"
 #include "size_list_cutoff.h"
@@ -28,12 +28,12 @@ namespace {
 // NEIGH_HISTORY fix at the first init, as pair granular does: it keeps its
 // place near the front of the fix list (before fixes that move atoms
 // between ranks), and a restart file's per-atom history finds it by this ID.
-const char HISTORY_ID[] = "NEIGH_HISTORY_GRANULAR_HOOKE";
-const char PLACEHOLDER_ID[] = "NEIGH_HISTORY_GRANULAR_HOOKE_DUMMY";
+const char HISTORY_ID[] = "NEIGH_HISTORY_GRANULAR_OPT";
+const char PLACEHOLDER_ID[] = "NEIGH_HISTORY_GRANULAR_OPT_DUMMY";
 using HookeArgs::NGIVEN;
 }    // namespace
 
-PairGranularHooke::PairGranularHooke(LAMMPS *lmp) :
+PairGranularOpt::PairGranularOpt(LAMMPS *lmp) :
     Pair(lmp), coeffs(nullptr), given(nullptr), history(nullptr), freeze_group_bit(0),
     batch(new HookeContact::Batch)
 {
@@ -46,7 +46,7 @@ PairGranularHooke::PairGranularHooke(LAMMPS *lmp) :
   modify->add_fix(fmt::format("{} all DUMMY", PLACEHOLDER_ID));
 }
 
-PairGranularHooke::~PairGranularHooke()
+PairGranularOpt::~PairGranularOpt()
 {
   if (history) modify->delete_fix(HISTORY_ID);
   else if (modify->get_fix_by_id(PLACEHOLDER_ID)) modify->delete_fix(PLACEHOLDER_ID);
@@ -60,7 +60,7 @@ PairGranularHooke::~PairGranularHooke()
   memory->destroy(contacts.first_counts);
 }
 
-void PairGranularHooke::allocate()
+void PairGranularOpt::allocate()
 {
   allocated = 1;
   const int n = atom->ntypes + 1;
@@ -76,18 +76,18 @@ void PairGranularHooke::allocate()
   memory->create(given, n * n, NGIVEN + 1, "pair:given");
 }
 
-void PairGranularHooke::settings(int narg, char **)
+void PairGranularOpt::settings(int narg, char **)
 {
   if (narg != 0)
-    error->all(FLERR, "Pair granular/hooke takes no settings: the model is given by pair_coeff");
+    error->all(FLERR, "Pair granular/opt takes no settings: the model is given by pair_coeff");
 }
 
 // pair_coeff I J hooke kn e damping coeff_restitution|mass_velocity
 //            tangential linear_history kt xt mu
 // (damping and tangential in either order; both required)
-void PairGranularHooke::coeff(int narg, char **arg)
+void PairGranularOpt::coeff(int narg, char **arg)
 {
-  const std::string what = "Pair granular/hooke";
+  const std::string what = "Pair granular/opt";
   if (narg < 5 || strcmp(arg[2], "hooke") != 0)
     error->all(FLERR, "{}: pair_coeff expects I J hooke kn e damping coeff_restitution|"
                "mass_velocity tangential linear_history kt xt mu", what);
@@ -107,7 +107,7 @@ void PairGranularHooke::coeff(int narg, char **arg)
   if (count == 0) error->all(FLERR, "Incorrect args for pair coefficients");
 }
 
-void PairGranularHooke::set_coeffs(int i, int j, const double *numbers, int damping)
+void PairGranularOpt::set_coeffs(int i, int j, const double *numbers, int damping)
 {
   const HookeContact::Coeffs c = HookeArgs::coeffs(numbers, damping);
   coeffs[i][j] = coeffs[j][i] = c;
@@ -117,21 +117,22 @@ void PairGranularHooke::set_coeffs(int i, int j, const double *numbers, int damp
   row[NGIVEN] = damping;
 }
 
-void PairGranularHooke::init_style()
+void PairGranularOpt::init_style()
 {
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
-    error->all(FLERR, "Pair granular/hooke requires atom style sphere");
+    error->all(FLERR, "Pair granular/opt requires atom style sphere");
   if (!comm->ghost_velocity)
-    error->all(FLERR, "Pair granular/hooke requires ghost atoms store velocity (comm_modify vel yes)");
+    error->all(FLERR, "Pair granular/opt requires ghost atoms store velocity (comm_modify vel yes)");
   if (force->pair != this)
-    error->all(FLERR, "Pair granular/hooke cannot be a pair_style hybrid sub-style: use pair_style "
-               "granular");
+    error->all(FLERR, "Pair granular/opt cannot be a pair_style hybrid sub-style: use the stock "
+               "style (`suffix off` before pair_style, or -var accel off)");
   for (const char *style : {"^rigid", "^pour", "^deposit"})
     if (!modify->get_fix_by_style(style).empty())
-      error->all(FLERR, "Pair granular/hooke does not support fix {} (rigid-body masses and "
-                 "particles inserted during a run): use pair_style granular", style + 1);
+      error->all(FLERR, "Pair granular/opt does not support fix {} (rigid-body masses and "
+                 "particles inserted during a run): use the stock style (`suffix off` before pair_style, or "
+                 "-var accel off)", style + 1);
   auto freezes = modify->get_fix_by_style("^freeze");
-  if (freezes.size() > 1) error->all(FLERR, "Pair granular/hooke: only one fix freeze is supported");
+  if (freezes.size() > 1) error->all(FLERR, "Pair granular/opt: only one fix freeze is supported");
   freeze_group_bit = freezes.empty() ? 0 : freezes[0]->groupbit;
 
   neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_HISTORY);
@@ -144,22 +145,22 @@ void PairGranularHooke::init_style()
                                    fmt::format("{} all NEIGH_HISTORY {}", HISTORY_ID, HISTORY_SIZE), 1);
     NeighHistoryHead *head = NeighHistoryHead::of(fix);
     if (!head || head->pair != nullptr || head->use_bit_flag != 1)
-      error->all(FLERR, "Pair granular/hooke: LAMMPS's neighbour-history fix does not have the "
+      error->all(FLERR, "Pair granular/opt: LAMMPS's neighbour-history fix does not have the "
                  "layout of LAMMPS 22 Jul 2025 this plugin was written for");
     head->pair = this;
     history = fix;
   }
 }
 
-double PairGranularHooke::init_one(int i, int j)
+double PairGranularOpt::init_one(int i, int j)
 {
   if (!setflag[i][j])
-    error->all(FLERR, "Pair granular/hooke: no coefficients for types {} {} (this style does not "
+    error->all(FLERR, "Pair granular/opt: no coefficients for types {} {} (this style does not "
                "mix; give pair_coeff for every pair of types)", i, j);
   return twice_the_largest_radius(atom, world);
 }
 
-void PairGranularHooke::compute(int eflag, int vflag)
+void PairGranularOpt::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   // special-bond factors exist only in molecular systems; elsewhere every
@@ -187,7 +188,7 @@ void PairGranularHooke::compute(int eflag, int vflag)
 }
 
 // Room for `need` more ints in the contact list (2 per pair).
-void PairGranularHooke::grow_contacts(int need)
+void PairGranularOpt::grow_contacts(int need)
 {
   const int used = 2 * contacts.npairs;
   if (used + need <= contacts.capacity) return;
@@ -197,18 +198,18 @@ void PairGranularHooke::grow_contacts(int need)
 
 // The neighbour-history fix's per-neighbour touch flags and springs, checked
 // to be this pair style's and to match this rank's atoms.
-NeighHistoryHead *PairGranularHooke::checked_history_head() const
+NeighHistoryHead *PairGranularOpt::checked_history_head() const
 {
   NeighHistoryHead *head = NeighHistoryHead::of(history);
   if (!head->matches(atom->nlocal, atom->nghost) || head->pair != this)
-    error->one(FLERR, "Pair granular/hooke: the neighbour-history arrays do not match this rank's "
+    error->one(FLERR, "Pair granular/opt: the neighbour-history arrays do not match this rank's "
                "atoms");
   return head;
 }
 
 // Molecular systems: one pair at a time, each force scaled by its
 // special-bond factor (no contact list: it is offered in atomic systems only).
-void PairGranularHooke::compute_with_special_bonds()
+void PairGranularOpt::compute_with_special_bonds()
 {
   const double *radius = atom->radius, *rmass = atom->rmass;
   const int *type = atom->type, *mask = atom->mask;
@@ -293,14 +294,14 @@ void PairGranularHooke::compute_with_special_bonds()
 
 // "contact_pairs": the list of the pairs in contact (common/pair_contact_list.h),
 // for fix rotation/retard; null in molecular systems, where it is not kept.
-void *PairGranularHooke::extract(const char *name, int &dim)
+void *PairGranularOpt::extract(const char *name, int &dim)
 {
   dim = 0;
   if (strcmp(name, "contact_pairs") == 0 && atom->molecular == Atom::ATOMIC) return &contacts;
   return nullptr;
 }
 
-void PairGranularHooke::write_restart(FILE *fp)
+void PairGranularOpt::write_restart(FILE *fp)
 {
   const int n = atom->ntypes + 1;
   for (int i = 1; i < n; i++)
@@ -310,7 +311,7 @@ void PairGranularHooke::write_restart(FILE *fp)
     }
 }
 
-void PairGranularHooke::read_restart(FILE *fp)
+void PairGranularOpt::read_restart(FILE *fp)
 {
   allocate();
   const int n = atom->ntypes + 1;
@@ -327,7 +328,7 @@ void PairGranularHooke::read_restart(FILE *fp)
     }
 }
 
-double PairGranularHooke::memory_usage()
+double PairGranularOpt::memory_usage()
 {
   const double n = atom->ntypes + 1;
   return Pair::memory_usage() + n * n * (sizeof(HookeContact::Coeffs) + (NGIVEN + 1) * sizeof(double)) +

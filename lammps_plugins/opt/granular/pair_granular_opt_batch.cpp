@@ -1,5 +1,5 @@
-/* pair_style granular/hooke's force loop in atomic systems: the touching
- * pairs are gathered into a batch (hooke_contact_batch.h), solved together,
+/* pair_style granular/opt's force loop in atomic systems: the touching
+ * pairs are gathered into a batch (contact_law_batch.h), solved together,
  * and their forces and torques added in the pair loop's order, so the sums
  * are those of the one-pair-at-a-time loop (compute_with_special_bonds, kept
  * for molecular systems, whose special-bond factors it applies) to the last
@@ -10,7 +10,7 @@
  * adding any of them changes nothing; and the adds run in the loop's order,
  * i's own sums in registers from its first pair to its last, as before. */
 
-#include "pair_granular_hooke.h"
+#include "pair_granular_opt.h"
 
 #include "atom.h"
 #include "error.h"
@@ -18,7 +18,7 @@
 #include "neigh_list.h"
 #include "update.h"
 
-#include "hooke_contact_batch.h"
+#include "contact_law_batch.h"
 #include "neigh_history_head.h"
 
 using namespace LAMMPS_NS;
@@ -33,7 +33,7 @@ struct BatchPairs {
 };
 }    // namespace
 
-template <bool RECORD> void PairGranularHooke::compute_batched()
+template <bool RECORD> void PairGranularOpt::compute_batched()
 {
   const double *radius = atom->radius, *rmass = atom->rmass;
   const int *type = atom->type, *mask = atom->mask;
@@ -170,5 +170,5 @@ template <bool RECORD> void PairGranularHooke::compute_batched()
     }
 }
 
-template void PairGranularHooke::compute_batched<false>();
-template void PairGranularHooke::compute_batched<true>();
+template void PairGranularOpt::compute_batched<false>();
+template void PairGranularOpt::compute_batched<true>();

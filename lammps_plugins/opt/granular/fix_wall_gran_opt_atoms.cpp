@@ -1,8 +1,8 @@
-/* fix wall/gran/hooke's per-atom state (fix_wall_gran_hooke.h): the
+/* fix wall/gran/opt's per-atom state (fix_wall_gran_opt.h): the
  * contact histories and rows, as they grow, move between atoms and ranks and
  * go into restart files. */
 
-#include "fix_wall_gran_hooke.h"
+#include "fix_wall_gran_opt.h"
 
 #include "atom.h"
 #include "error.h"
@@ -10,7 +10,7 @@
 
 using namespace LAMMPS_NS;
 
-double FixWallGranHooke::memory_usage()
+double FixWallGranOpt::memory_usage()
 {
   const double nmax = atom->nmax;
   double bytes = nmax * (2 * sizeof(int) + slots * (sizeof(int) + HISTORY * sizeof(double)));
@@ -18,16 +18,16 @@ double FixWallGranHooke::memory_usage()
   return bytes;
 }
 
-void FixWallGranHooke::grow_arrays(int nmax)
+void FixWallGranOpt::grow_arrays(int nmax)
 {
-  memory->grow(ncontact, nmax, "wall/gran/hooke:ncontact");
-  memory->grow(row_set, nmax, "wall/gran/hooke:row_set");
-  memory->grow(walls, static_cast<bigint>(nmax) * slots, "wall/gran/hooke:walls");
-  memory->grow(history, static_cast<bigint>(nmax) * slots * HISTORY, "wall/gran/hooke:history");
-  if (peratom_flag) memory->grow(array_atom, nmax, ROW, "wall/gran/hooke:array_atom");
+  memory->grow(ncontact, nmax, "wall/gran/opt:ncontact");
+  memory->grow(row_set, nmax, "wall/gran/opt:row_set");
+  memory->grow(walls, static_cast<bigint>(nmax) * slots, "wall/gran/opt:walls");
+  memory->grow(history, static_cast<bigint>(nmax) * slots * HISTORY, "wall/gran/opt:history");
+  if (peratom_flag) memory->grow(array_atom, nmax, ROW, "wall/gran/opt:array_atom");
 }
 
-void FixWallGranHooke::copy_arrays(int i, int j, int)
+void FixWallGranOpt::copy_arrays(int i, int j, int)
 {
   ncontact[j] = ncontact[i];
   for (int s = 0; s < slots; s++) walls_of(j)[s] = walls_of(i)[s];
@@ -38,7 +38,7 @@ void FixWallGranHooke::copy_arrays(int i, int j, int)
 }
 
 // A new atom touches nothing: planes keep their one slot (zero spring).
-void FixWallGranHooke::set_arrays(int i)
+void FixWallGranOpt::set_arrays(int i)
 {
   ncontact[i] = wallstyle == REGION ? 0 : 1;
   for (int s = 0; s < slots; s++) walls_of(i)[s] = 0;
@@ -50,7 +50,7 @@ void FixWallGranHooke::set_arrays(int i)
 
 // Atom i's contacts into buf: their count, then per contact its sub-surface
 // and spring. Returns the values written.
-int FixWallGranHooke::pack_contacts(int i, double *buf) const
+int FixWallGranOpt::pack_contacts(int i, double *buf) const
 {
   int n = 0;
   buf[n++] = ubuf(ncontact[i]).d;
@@ -62,12 +62,12 @@ int FixWallGranHooke::pack_contacts(int i, double *buf) const
 }
 
 // The reverse of pack_contacts into atom i (set_arrays'd); returns the values read.
-int FixWallGranHooke::unpack_contacts(int i, const double *buf)
+int FixWallGranOpt::unpack_contacts(int i, const double *buf)
 {
   int n = 0;
   const int count = static_cast<int>(ubuf(buf[n++]).i);
   if (count < 0 || count > slots)
-    error->one(FLERR, "{}: the restart file's contacts do not fit this wall ({} of at most {})", WHAT,
+    error->one(FLERR, "{}: the restart file's contacts do not fit this wall ({} of at most {})", what,
                count, slots);
   ncontact[i] = count;
   for (int s = 0; s < count; s++) {
@@ -78,7 +78,7 @@ int FixWallGranHooke::unpack_contacts(int i, const double *buf)
 }
 
 // exchange: the contacts, then the row
-int FixWallGranHooke::pack_exchange(int i, double *buf)
+int FixWallGranOpt::pack_exchange(int i, double *buf)
 {
   int n = pack_contacts(i, buf);
   if (peratom_flag)
@@ -86,7 +86,7 @@ int FixWallGranHooke::pack_exchange(int i, double *buf)
   return n;
 }
 
-int FixWallGranHooke::unpack_exchange(int nlocal, double *buf)
+int FixWallGranOpt::unpack_exchange(int nlocal, double *buf)
 {
   set_arrays(nlocal);
   int n = unpack_contacts(nlocal, buf);
@@ -99,14 +99,14 @@ int FixWallGranHooke::unpack_exchange(int nlocal, double *buf)
 
 // restart: the contacts behind their length (buf[0]), as LAMMPS's per-atom
 // restart data expects
-int FixWallGranHooke::pack_restart(int i, double *buf)
+int FixWallGranOpt::pack_restart(int i, double *buf)
 {
   const int n = 1 + pack_contacts(i, buf + 1);
   buf[0] = n;
   return n;
 }
 
-void FixWallGranHooke::unpack_restart(int nlocal, int nth)
+void FixWallGranOpt::unpack_restart(int nlocal, int nth)
 {
   const double *extra = atom->extra[nlocal];
   int m = 0;
@@ -115,12 +115,12 @@ void FixWallGranHooke::unpack_restart(int nlocal, int nth)
   unpack_contacts(nlocal, extra + m + 1);
 }
 
-int FixWallGranHooke::size_restart(int nlocal)
+int FixWallGranOpt::size_restart(int nlocal)
 {
   return 2 + ncontact[nlocal] * (1 + HISTORY);
 }
 
-int FixWallGranHooke::maxsize_restart()
+int FixWallGranOpt::maxsize_restart()
 {
   return 2 + slots * (1 + HISTORY);
 }

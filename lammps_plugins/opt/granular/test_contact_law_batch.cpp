@@ -1,11 +1,11 @@
-// Native test: hooke_contact_batch.h's lanes give hooke_contact.h's scalar
+// Native test: contact_law_batch.h's lanes give contact_law.h's scalar
 // contact to the last bit, for random contacts that stick and slide, whose
 // history is rotated or not, with zero springs, both damping models, on
 // normal steps and on the setup call (no advance). Built with the plugin's
 // flags (lammps_plugins/Makefile), so the lanes are the plugin's.
 
-#include "hooke_contact.h"
-#include "hooke_contact_batch.h"
+#include "contact_law.h"
+#include "contact_law_batch.h"
 #include "native_test.h"
 
 #include <cstdint>
@@ -127,7 +127,7 @@ Outcome compare(const std::vector<Case> &cases, bool advance, double dt)
   return o;
 }
 
-// The wall form (fix wall/gran/hooke's region contacts): the case's ball
+// The wall form (fix wall/gran/opt's region contacts): the case's ball
 // against a wall at distance r < radi along dx, of curvature radius radj
 // (0, a plane, for a third of the cases), the wall at rest; the count of
 // outputs that differ.

@@ -1,19 +1,19 @@
-/* pair_style granular/hooke: LAMMPS's pair_style granular restricted to the
+/* pair_style granular/opt: LAMMPS's pair_style granular restricted to the
  * model the study-001 decks use (hooke normal, coeff_restitution or
  * mass_velocity damping, linear_history tangential with Coulomb friction),
- * with the contact law inlined (hooke_contact.h) instead of reached through
+ * with the contact law inlined (contact_law.h) instead of reached through
  * the sub-model objects of pair granular. Same pair_coeff syntax for that
  * subset, same contact history (LAMMPS's own FixNeighHistory, which carries
  * it through exchanges, ranks and restarts), same touch flags (read by fix
  * rotation/retard), and on request the list of the pairs in contact
- * (common/pair_contact_list.h). See doc/pair_granular_hooke.rst. */
+ * (common/pair_contact_list.h). See doc/pair_granular_opt.rst. */
 
-#ifndef GRANULAR_AVALANCHES_PAIR_GRANULAR_HOOKE_H
-#define GRANULAR_AVALANCHES_PAIR_GRANULAR_HOOKE_H
+#ifndef GRANULAR_AVALANCHES_PAIR_GRANULAR_OPT_H
+#define GRANULAR_AVALANCHES_PAIR_GRANULAR_OPT_H
 
 #include "pair.h"
 
-#include "hooke_contact.h"
+#include "contact_law.h"
 #include "pair_contact_list.h"
 
 #include <memory>
@@ -24,10 +24,10 @@ struct Batch;
 
 namespace LAMMPS_NS {
 
-class PairGranularHooke : public Pair {
+class PairGranularOpt : public Pair {
  public:
-  PairGranularHooke(class LAMMPS *);
-  ~PairGranularHooke() override;
+  PairGranularOpt(class LAMMPS *);
+  ~PairGranularOpt() override;
   void compute(int, int) override;
   void settings(int, char **) override;
   void coeff(int, char **) override;
@@ -50,7 +50,7 @@ class PairGranularHooke : public Pair {
   void grow_contacts(int need);
   void compute_with_special_bonds();
   struct NeighHistoryHead *checked_history_head() const;
-  // the atomic systems' loop: pairs solved in batches (pair_granular_hooke_batch.cpp)
+  // the atomic systems' loop: pairs solved in batches (pair_granular_opt_batch.cpp)
   template <bool RECORD> void compute_batched();
   std::unique_ptr<HookeContact::Batch> batch;
   static constexpr int HISTORY_SIZE = 3;    // the tangential spring xi

@@ -1,4 +1,4 @@
-/* One ball-ball contact of pair_style granular/hooke: the subset of LAMMPS's
+/* One ball-ball contact of pair_style granular/opt: the subset of LAMMPS's
  * pair_style granular that the study-001 decks use, as one inlined function.
  *
  *   normal      hooke k_n e               F_ne = k_n delta
@@ -15,13 +15,13 @@
  * _damping, _tangential.cpp; doc page pair_granular, "hooke",
  * "coeff_restitution", "linear_history"), evaluated in the same order, so
  * that a contact gives pair granular's force to round-off
- * (tests/plugins/granular_hooke/). The study-001 decks use them as given by
+ * (tests/plugins/opt/). The study-001 decks use them as given by
  * study 001's Table 2 (normal and shear stiffness, friction) and a damping
  * ratio (decks/include/chute_model.in). No LAMMPS here: the law is testable
  * alone. */
 
-#ifndef GRANULAR_AVALANCHES_HOOKE_CONTACT_H
-#define GRANULAR_AVALANCHES_HOOKE_CONTACT_H
+#ifndef GRANULAR_AVALANCHES_CONTACT_LAW_H
+#define GRANULAR_AVALANCHES_CONTACT_LAW_H
 
 #include <cmath>
 

@@ -1,7 +1,7 @@
-/* Contacts of hooke_contact.h (ball-ball, and ball-wall), many at a time: the same formulas,
+/* Contacts of contact_law.h (ball-ball, and ball-wall), many at a time: the same formulas,
  * each contact's arithmetic in the same order, so that every lane gives the
  * scalar law's result to the last bit (IEEE square roots and divisions are
- * correctly rounded in SIMD lanes too; test_hooke_batch.cpp compares them).
+ * correctly rounded in SIMD lanes too; test_contact_law_batch.cpp compares them).
  *
  * Why: the law's square roots and divisions (|dx|, 1/r, the damping's
  * sqrt(m_eff F_ne / delta), the history's rotation, |F_t|) make it latency
@@ -11,10 +11,10 @@
  * and the taken one kept, as the scalar law would have taken it.
  * (Issue 17: the pair law was 37 % of the chute's serial loop.) */
 
-#ifndef GRANULAR_AVALANCHES_HOOKE_CONTACT_BATCH_H
-#define GRANULAR_AVALANCHES_HOOKE_CONTACT_BATCH_H
+#ifndef GRANULAR_AVALANCHES_CONTACT_LAW_BATCH_H
+#define GRANULAR_AVALANCHES_CONTACT_LAW_BATCH_H
 
-#include "hooke_contact.h"
+#include "contact_law.h"
 
 #include <cmath>
 
@@ -37,10 +37,10 @@ struct Batch {
   double force[3][SIZE], torque_i[3][SIZE], torque_j[3][SIZE];
 };
 
-// contact_at<WALL> of hooke_contact.h for contacts [0, b.n) of the batch:
+// contact_at<WALL> of contact_law.h for contacts [0, b.n) of the batch:
 // pairs with r = sqrt(rsq) and radsum = radi + radj, as contact() passes
 // them; walls (WALL) with r as given, radsum = radi and radj the wall's
-// curvature radius, as fix wall/gran/hooke passes them, and the wall's
+// curvature radius, as fix wall/gran/opt passes them, and the wall's
 // coefficients (no torque on j).
 // Every quotient is computed and then kept or not, so that the loop has no
 // branches (a lane's unused quotient may be inf or NaN; it is never kept).

@@ -1,17 +1,20 @@
-/* fix wall/gran/hooke: fix wall/gran's and fix wall/gran/region's granular
- * walls for the contact model of pair granular/hooke (hooke_contact.h), one
- * style for plane and region walls. See doc/fix_wall_gran_hooke.rst. */
+/* fix wall/gran/opt and fix wall/gran/region/opt: stock fix wall/gran's
+ * plane walls and fix wall/gran/region's fixed region walls for the one
+ * contact model pair granular/opt inlines (contact_law.h), with the stock
+ * syntax, chosen by `suffix opt`. One class serves both styles; the style
+ * name decides which wall it takes. See doc/fix_wall_gran_opt.rst. */
 
-#ifndef GRANULAR_AVALANCHES_FIX_WALL_GRAN_HOOKE_H
-#define GRANULAR_AVALANCHES_FIX_WALL_GRAN_HOOKE_H
+#ifndef GRANULAR_AVALANCHES_FIX_WALL_GRAN_OPT_H
+#define GRANULAR_AVALANCHES_FIX_WALL_GRAN_OPT_H
 
 #include "fix.h"
 
-#include "hooke_contact.h"
+#include "contact_law.h"
 #include "region_contacts.h"
 #include "wall_contact_atoms.h"
 
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace HookeContact {
@@ -22,14 +25,13 @@ namespace LAMMPS_NS {
 
 class Region;
 
-class FixWallGranHooke : public Fix {
+class FixWallGranOpt : public Fix {
  public:
-  static constexpr const char *WHAT = "Fix wall/gran/hooke";
   static constexpr int HISTORY = 3;    // the tangential spring xi
   static constexpr int ROW = 8;        // the contact row: flag, force (3), contact point (3), radius
 
-  FixWallGranHooke(class LAMMPS *, int, char **);
-  ~FixWallGranHooke() override;
+  FixWallGranOpt(class LAMMPS *, int, char **);
+  ~FixWallGranOpt() override;
   int setmask() override;
   void init() override;
   void setup(int) override;
@@ -50,6 +52,7 @@ class FixWallGranHooke : public Fix {
 
  private:
   enum WallStyle { XPLANE = 0, YPLANE = 1, ZPLANE = 2, REGION = 3 };
+  std::string what;        // "Fix wall/gran/opt" or "Fix wall/gran/region/opt", for errors
   HookeContact::Coeffs coeffs;
   int wallstyle;
   double lo, hi;           // plane positions (-inf / +inf: no wall on that side)
