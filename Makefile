@@ -103,7 +103,7 @@ crosscheck: setup liggghts
 # every published claim beside the committed products under results/ (out/scorecard.md, .json)
 scorecard: setup
 	$(VPY) -m workflows.publish.scorecard
-	$(VPY) -m workflows.publish.readme_tables
+	$(VPY) -m workflows.publish.readme_tables --also README.md
 
 clean:
 	$(MAKE) -C lammps_plugins clean

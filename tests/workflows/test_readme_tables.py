@@ -52,3 +52,7 @@ def test_an_included_benchmark_table_is_copied_as_it_stands(tmp_path):
                                                 f"(`python bench/b.py`; commit abc.)\n{table.end()}")
     missing = Included("m", "results/none/bench.md", "python bench/m.py")
     assert render_included(missing, tmp_path) == f"{missing.begin()}\nNot run: `python bench/m.py`.\n{missing.end()}"
+
+
+def test_the_project_readmes_verdict_counts_match_the_committed_results():
+    assert main(["--readme", str(README), "--also", str(PROJECT_ROOT / "README.md"), "--check"]) == 0

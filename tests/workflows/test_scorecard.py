@@ -1,15 +1,74 @@
-"""workflows.publish.scorecard: verdicts from products, 'not run' with its command, nothing typed in."""
+"""workflows.publish.scorecard: claims declare their test, rows come from products, every shipped verdict pinned."""
 
 import json
 
-from workflows.publish.scorecard import AGREES, DIFFERS, NOT_RUN, TREND, evaluate, load_claims, markdown
+import pytest
+
 from workflows.engines.deck_runner import PROJECT_ROOT
+from workflows.publish import verdicts as v
+from workflows.publish.scorecard import evaluate, load_claims, markdown
+
+# Every shipped claim's verdict from the committed products: a change of a rule, a parameter or a
+# product shows here in the diff.
+SHIPPED = {
+    "000-single-head": "single run",
+    "000-vortex-pair": "single run",
+    "000-head-scaling": "single run",
+    "000-rear-push": "single run",
+    "000-drag-instability": "single run",
+    "000-head-width": "single run",
+    "000-head-tail": "single run",
+    "000-speed-peak": "single run",
+    "003-table2-mixed-005": "differs",
+    "003-table2-bottom-005": "differs",
+    "003-table2-top-005": "differs",
+    "003-table2-mixed-02": "differs",
+    "003-table2-bottom-02": "differs",
+    "003-table2-top-02": "differs",
+    "003-table2-paper-mixed-005": "differs",
+    "003-table2-paper-bottom-005": "agrees",
+    "003-table2-paper-top-005": "differs",
+    "003-table2-paper-mixed-02": "differs",
+    "003-table2-paper-bottom-02": "differs",
+    "003-table2-paper-top-02": "differs",
+    "003-fig11-ratio15-flat": "contrary",
+    "003-fig11-ratio15-flat-body": "reproduced",
+    "003-fig11-ratio2-flat": "single run",
+    "003-fig11-ratio3-minimum": "single run",
+    "003-fig11-ratio4-minimum": "single run",
+    "003-fig11-ratio2-flat-body": "single run",
+    "003-fig11-ratio3-minimum-body": "single run",
+    "003-fig11-ratio4-minimum-body": "single run",
+    "003-fig21-fall-height": "single run",
+    "003-fig21-fall-height-body": "single run",
+    "002-repose-round": "single run",
+    "002-stability-round": "single run",
+    "002-repose-convex": "single run",
+    "002-stability-convex": "single run",
+    "002-repose-nonconvex": "single run",
+    "002-stability-nonconvex": "single run",
+    "002-round-lower": "single run",
+    "002-convex-repose": "single run",
+    "002-nonconvex-stability": "single run",
+    "002-ball-bearing": "single run",
+    "001-cs6-cs7-peak": "not resolved",
+    "001-cs6-cs7-scatter": "reproduced",
+    "001-cs6-cs7-width": "reproduced",
+    "001-cs6-cs8-front": "agrees",
+    "001-cs6-cs8-mu": "agrees",
+    "001-cs6-cs8-scatter": "agrees",
+    "001-psm-factor-110": "agrees",
+    "001-psm-factor-45": "not resolved",
+    "001-psm-attack": "not resolved",
+    "001-psm-widens": "reproduced",
+    "001-psm-attack-spread": "agrees",
+}
 
 
 def claim(**fields):
     base = {"id": "x", "study": "003", "quantity": "mu", "published": 0.36, "citation": "Table 2",
-            "command": "make sweep SWEEP=s.toml", "rule": "within_scatter", "key": "mu_global",
-            "select": {"vs": 0.05, "init": "mixed"}, "source": "results/s/index.csv"}
+            "command": "make sweep SWEEP=s.toml", "kind": "value", "resolution_relative": 0.1,
+            "key": "mu_global", "select": {"vs": 0.05, "init": "mixed"}, "source": "results/s/index.csv"}
     return {**base, **fields}
 
 
@@ -20,78 +79,79 @@ def write_index(root, rows):
                                                               for i, (vs, init, mu) in enumerate(rows)))
 
 
-def test_within_scatter_agrees_and_differs_by_twice_the_seeds_deviation(tmp_path):
-    write_index(tmp_path, [(0.05, "mixed", 0.35), (0.05, "mixed", 0.37), (0.05, "mixed", 0.36),
-                           (0.2, "mixed", 0.9)])
-    row = evaluate(claim(), tmp_path)
-    assert row["verdict"] == AGREES and row["measured"] == 0.36 and row["preset"] == "3 seeds"
-    assert row["scatter"] == 0.01
-    assert evaluate(claim(published=0.39), tmp_path)["verdict"] == DIFFERS    # 3 deviations away
+def test_every_shipped_verdict_is_pinned():
+    rows = [evaluate(c) for c in load_claims(PROJECT_ROOT / "workflows" / "published.toml")]
+    assert {r["claim_id"]: r["verdict"] for r in rows} == SHIPPED
 
 
-def test_one_seed_shows_its_value_but_waits_for_seeds_to_judge(tmp_path):
-    write_index(tmp_path, [(0.05, "mixed", 0.36)])
+def test_no_agreement_is_claimed_on_fewer_than_three_seeds():
+    for c in load_claims(PROJECT_ROOT / "workflows" / "published.toml"):
+        row = evaluate(c)
+        if row["verdict"] in (v.AGREES, v.REPRODUCED, v.DIFFERS, v.CONTRARY):
+            assert row["n_seeds"] >= 3, row["claim_id"]
+
+
+def test_a_row_holds_the_fields_of_scorecard_json(tmp_path):
+    write_index(tmp_path, [(0.05, "mixed", 0.35), (0.05, "mixed", 0.37), (0.05, "mixed", 0.36), (0.2, "mixed", 0.9)])
     row = evaluate(claim(), tmp_path)
-    assert (row["verdict"], row["measured"], row["preset"]) == (NOT_RUN, 0.36, "1 seed")
-    assert "not run with enough seeds to judge (`make sweep SWEEP=s.toml`)" in markdown([row])
+    assert {"study", "claim_id", "kind", "published", "published_sd", "measured", "n_seeds", "se", "p",
+            "verdict", "rule", "product"} <= row.keys()
+    assert (row["verdict"], row["measured"], row["n_seeds"], row["p"]) == (v.AGREES, 0.36, 3, None)
+    assert row["product"] == "results/s/index.csv" and "2 sqrt(SE^2 + 0.0^2)" in row["rule"]
+    assert evaluate(claim(published=0.39), tmp_path)["verdict"] == v.DIFFERS
+
+
+def test_an_effect_row_reports_its_p(tmp_path):
+    write_index(tmp_path, [(0.05, "mixed", x) for x in (0.30, 0.31, 0.29)] +
+                [(0.2, "mixed", x) for x in (0.40, 0.42, 0.41)])
+    row = evaluate(claim(kind="effect", a={"vs": 0.05}, b={"vs": 0.2}, direction="higher", published="rises"),
+                   tmp_path)
+    assert row["verdict"] == v.REPRODUCED and 0 < row["p"] < 0.01 and row["published"] is None
+    assert row["measured"]["vs 0.05"] == 0.3 and row["measured"]["vs 0.2"] == 0.41
 
 
 def test_a_missing_product_is_not_run_with_its_command(tmp_path):
     row = evaluate(claim(), tmp_path)
-    assert row["verdict"] == NOT_RUN and row["measured"] is None
+    assert row["verdict"] == v.NOT_RUN and row["measured"] is None
     assert "not run (`make sweep SWEEP=s.toml`)" in markdown([row])
 
 
-def test_statement_rules_read_the_summary(tmp_path):
+def test_an_ours_measure_is_marked_in_the_table(tmp_path):
+    write_index(tmp_path, [(0.05, "mixed", 0.36)])
+    row = evaluate(claim(ours="rollers left out"), tmp_path)
+    assert row["verdict"] == v.SINGLE_RUN and "mu [ours: rollers left out]" in markdown([row])
+
+
+def test_summary_measures_show_their_criterion_but_claim_nothing_on_one_run(tmp_path):
     (tmp_path / "results").mkdir()
-    summary = {"linear": {"head_width_fit": {"full": {"slope": 0.001, "r2": 0.6, "heads": 40}}}}
+    summary = {"triangle": {"small": {"head_to_tail": 2.0}, "large": {"head_to_tail": 1.2}}}
     (tmp_path / "results" / "summary.json").write_text(json.dumps(summary))
-    row = evaluate(claim(rule="head_width", source="results/summary.json"), tmp_path)
-    assert row["verdict"] == TREND
-    summary["linear"]["head_width_fit"]["full"]["r2"] = 0.85
-    (tmp_path / "results" / "summary.json").write_text(json.dumps(summary))
-    assert evaluate(claim(rule="head_width", source="results/summary.json"), tmp_path)["verdict"] == AGREES
+    row = evaluate(claim(kind="effect", measure="head_tail", source="results/summary.json"), tmp_path)
+    assert row["verdict"] == v.SINGLE_RUN and row["notes"] == {"criterion met": False}
+    assert row["measured"] == {"small": 2.0, "large": 1.2}
+
+
+@pytest.mark.parametrize("fields,message", [
+    ({"kind": "agreement"}, "kind must be one of value, effect, magnitude, got 'agreement'"),
+    ({"kind": "magnitude"}, "a magnitude claim needs a, b, published_value, band"),
+    ({"kind": "effect", "shape": "flat", "along": "vs"}, "an effect claim needs band_relative"),
+    ({"kind": "effect", "measure": "nothing"}, "unknown measure 'nothing'"),
+])
+def test_a_claim_that_does_not_declare_its_test_is_refused(tmp_path, fields, message):
+    base = claim(**fields)
+    toml = "[[claim]]\n" + "".join(f"{k} = {json.dumps(x) if not isinstance(x, dict) else _inline(x)}\n"
+                                    for k, x in base.items())
+    path = tmp_path / "claims.toml"
+    path.write_text(toml)
+    with pytest.raises(ValueError, match=message):
+        load_claims(path)
+
+
+def _inline(table: dict) -> str:
+    return "{ " + ", ".join(f"{k} = {json.dumps(x)}" for k, x in table.items()) + " }"
 
 
 def test_the_shipped_claims_load_and_cite():
     claims = load_claims(PROJECT_ROOT / "workflows" / "published.toml")
     assert len({c["id"] for c in claims}) == len(claims) >= 14
     assert all(c["citation"].startswith("study ") and c["command"] for c in claims)
-
-
-def drum_summary(tmp_path, runs, findings):
-    path = tmp_path / "results" / "002_drum" / "summary.json"
-    path.parent.mkdir(parents=True)
-    path.write_text(json.dumps({"preset": "small", "runs": runs, "findings": findings}))
-
-
-def drum_claim(**fields):
-    return claim(**{"study": "002", "rule": "drum_angle", "key": "angle_of_marginal_stability",
-                    "published": 45.14, "published_sd": 2.26, "select": {"shapes": "nonconvex"},
-                    "source": "results/002_drum/summary.json", "command": "make study002", **fields})
-
-
-def test_drum_angles_agree_within_twice_the_combined_avalanche_scatter(tmp_path):
-    run = {"angle_of_marginal_stability": 40.0, "angle_of_marginal_stability_std": 1.5, "n_avalanches": 7}
-    drum_summary(tmp_path, {"nonconvex": run}, {})
-    # |40 - 45.14| = 5.14 <= 2 hypot(1.5, 2.26) = 5.42
-    row = evaluate(drum_claim(), tmp_path)
-    assert row["verdict"] == AGREES and row["measured"] == 40.0 and row["scatter"] == 1.5
-    assert row["preset"] == "small, 1 seed, 7 avalanches"
-    assert evaluate(drum_claim(published_sd=0.0), tmp_path)["verdict"] == DIFFERS    # 5.14 > 3.0
-    assert evaluate(drum_claim(select={"shapes": "round"}), tmp_path)["verdict"] == NOT_RUN
-
-
-def test_drum_findings_rules(tmp_path):
-    gap = lambda d, sd: {"difference": d, "combined_sd": sd, "in_sd": d / sd}
-    findings = {"round_below_nonround_repose": {"convex": gap(9.0, 2.0), "nonconvex": gap(3.0, 2.0)},
-                "convex_nonconvex_repose": gap(-0.5, 2.0),
-                "nonconvex_above_convex_stability": gap(1.0, 2.0),
-                "bulk_slide_share": {"round": 0.4, "convex": 0.1, "nonconvex": 0.05}}
-    drum_summary(tmp_path, {}, findings)
-    verdicts = {rule: evaluate(claim(rule=rule, source="results/002_drum/summary.json"), tmp_path)["verdict"]
-                for rule in ("drum_round_lower", "drum_convex_repose", "drum_nonconvex_stability",
-                             "drum_ball_bearing")}
-    # the non-convex gap is 1.5 sd: below the rule's 2 sd, so a trend only
-    assert verdicts == {"drum_round_lower": TREND, "drum_convex_repose": AGREES,
-                        "drum_nonconvex_stability": TREND, "drum_ball_bearing": AGREES}

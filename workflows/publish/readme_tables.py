@@ -25,7 +25,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from workflows.engines.deck_runner import PROJECT_ROOT
-from workflows.publish.scorecard import evaluate, load_claims, markdown
+from workflows.publish.scorecard import counts_line, evaluate, load_claims, markdown
 from workflows.publish.scorecard_groups import read_rows
 
 
@@ -173,6 +173,15 @@ def scorecard_section(root: Path = PROJECT_ROOT) -> str:
     return f"{SCORECARD_BEGIN}\n{table}\n{SCORECARD_END}"
 
 
+COUNTS_BEGIN, COUNTS_END = "<!-- verdicts: begin (make scorecard) -->", "<!-- verdicts: end -->"
+
+
+def counts_section(root: Path = PROJECT_ROOT) -> str:
+    """The scorecard's verdict counts, one line between its markers (the project README)."""
+    claims = load_claims(root / "workflows" / "published.toml")
+    return f"{COUNTS_BEGIN}{counts_line([evaluate(c, root) for c in claims])}{COUNTS_END}"
+
+
 def _replace(body: str, begin: str, end: str, text: str) -> str:
     if begin in body and end in body:
         return body[:body.index(begin)] + text + body[body.index(end) + len(end):]
@@ -182,6 +191,7 @@ def _replace(body: str, begin: str, end: str, text: str) -> str:
 def rewrite(readme: Path, root: Path = PROJECT_ROOT) -> str:
     """The README with the scorecard and every table that has markers in it regenerated."""
     body = _replace(readme.read_text(), SCORECARD_BEGIN, SCORECARD_END, scorecard_section(root))
+    body = _replace(body, COUNTS_BEGIN, COUNTS_END, counts_section(root))
     for table in TABLES:
         body = _replace(body, table.begin(), table.end(), render(table, root))
     for included in INCLUDED:
@@ -192,17 +202,21 @@ def rewrite(readme: Path, root: Path = PROJECT_ROOT) -> str:
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(prog="python -m workflows.publish.readme_tables", description=__doc__.splitlines()[0])
     parser.add_argument("--readme", type=Path, default=PROJECT_ROOT / "decks" / "README.md")
+    parser.add_argument("--also", type=Path, action="append", default=[],
+                        help="another file with generated sections (repeatable)")
     parser.add_argument("--check", action="store_true", help="exit 1 if the README's tables are stale")
     args = parser.parse_args(argv)
-    fresh = rewrite(args.readme)
-    if args.check:
-        if fresh != args.readme.read_text():
-            print(f"{args.readme}: its generated tables differ from results/ (run `make scorecard`)",
-                  file=sys.stderr)
-            return 1
-        return 0
-    args.readme.write_text(fresh)
-    return 0
+    stale = 0
+    for readme in [args.readme, *args.also]:
+        fresh = rewrite(readme)
+        if args.check:
+            if fresh != readme.read_text():
+                print(f"{readme}: its generated tables differ from results/ (run `make scorecard`)",
+                      file=sys.stderr)
+                stale = 1
+        else:
+            readme.write_text(fresh)
+    return stale
 
 
 if __name__ == "__main__":
