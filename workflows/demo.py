@@ -7,8 +7,10 @@ with ``-var dam 1`` at the ``small`` preset on two ranks, then writes into
 * ``dam_force.png``  normal and shear force on the dam's front face against
   time (study 001, eq. 4 and Fig. 8);
 * ``deposit_map.png`` plan view of the last frame, coloured by height;
-* ``snapshots/``     the deck's ``dump image`` frames in the studies' five
-  speed bands (Fig. 5), named by time;
+* ``snapshots/``     plan views of the flow every ``snap_dt`` (0.25 s) in the
+  studies' five speed bands (Fig. 5), framed on the flow, with the chute's
+  walls, its bed breaks and the dam drawn, a legend of the bands and the
+  time (postprocess/flow_snapshot.py), named by time;
 * ``summary.json``   peak forces, impulse, runout and run time.
 
 It prints where these are. Exit 1 when the deck fails (its log tail is
@@ -26,7 +28,8 @@ import sys
 import time
 from pathlib import Path
 
-from postprocess.io.dump import read_last
+from postprocess.flow_snapshot import ChuteOutline, flow_bounds, flow_snapshot
+from postprocess.io.dump import iter_frames, read_last
 from postprocess.io.output import write_json
 from postprocess.plots import deposit_plan, force_time
 from workflows.checks.chute_metrics import chute_metrics
@@ -44,15 +47,28 @@ def dam_footprint(record: dict) -> tuple:
     return ("dam", x0, x0 + length * math.cos(phi), y - width / 2, y + width / 2)
 
 
-def collect_snapshots(run_dir: Path, dest: Path, dt: float) -> list[Path]:
+def render_snapshots(run_dir: Path, dest: Path, record: dict, obstacles) -> list[Path]:
+    """The flow's frames nearest each multiple of snap_dt, drawn in plan and framed on the flow."""
+    snap_dt, v_rest = recorded_number(record, "snap_dt"), recorded_number(record, "v_rest")
+    frames = list(iter_frames(run_dir / "dump.flow"))
+    times = [f.time for f in frames]
+    nearest = {min(range(len(frames)), key=lambda k: abs(times[k] - k_snap * snap_dt))
+               for k_snap in range(int(times[-1] / snap_dt + 0.5) + 1)}
+    picked = [frames[k] for k in sorted(nearest)]
+    outline = ChuteOutline(x_top=0.0, x_arc=recorded_number(record, "chute_x1"),
+                           x_runout=recorded_number(record, "chute_x2"),
+                           x_end=recorded_number(record, "chute_xend"),
+                           half_width=recorded_number(record, "chute_halfw"))
+    bounds = flow_bounds(frames)
     dest.mkdir(parents=True, exist_ok=True)
-    copied = []
-    for image in sorted(run_dir.glob("snap.*.jpg"), key=lambda p: int(p.name.split(".")[1])):
-        step = int(re.fullmatch(r"snap\.(\d+)\.jpg", image.name).group(1))
-        target = dest / f"snap_t{step * dt:06.3f}s.jpg"
-        shutil.copyfile(image, target)
-        copied.append(target)
-    return copied
+    for old in dest.glob("snap_t*"):
+        old.unlink()
+    written = []
+    for frame in picked:
+        target = dest / f"snap_t{frame.time:06.3f}s.png"
+        flow_snapshot(frame, target, frame.time, v_rest, bounds, outline, obstacles)
+        written.append(target)
+    return written
 
 
 def variable_value(record: dict, name: str) -> str:
@@ -68,7 +84,7 @@ def summarise(run_dir: Path, out: Path) -> dict:
     metrics.pop("atoms_deposit")
     deposit_plan(read_last(run_dir / "dump.deposit"), out / "deposit_map.png", length_unit="m",
                  obstacles=[dam_footprint(record)])
-    snapshots = collect_snapshots(run_dir, out / "snapshots", dt)
+    snapshots = render_snapshots(run_dir, out / "snapshots", record, [dam_footprint(record)])
     return {
         "deck": DECK,
         "variables": {k: variable_value(record, k) for k in ("preset", "angle", "cs", "dam", "nballs", "dt")},
@@ -110,7 +126,7 @@ def main(argv=None) -> int:
           f"runout front at x = {summary['runout_front_x_m']:.2f} m")
     print(f"  force plot    {out / 'dam_force.png'}")
     print(f"  deposit map   {out / 'deposit_map.png'}")
-    print(f"  snapshots     {out / 'snapshots'} ({len(summary['snapshots'])} JPEG)")
+    print(f"  snapshots     {out / 'snapshots'} ({len(summary['snapshots'])} PNG)")
     print(f"  summary       {out / 'summary.json'}")
     print(f"  run folder    {run_dir} (forces.txt, dump.flow, dump.deposit, log.lammps, run.json)")
     return 0

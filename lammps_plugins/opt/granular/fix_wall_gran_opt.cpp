@@ -30,9 +30,9 @@ constexpr double BIG = 1.0e20;    // fix wall/gran's position of a NULL plane
 //       linear_history kt xt mu xplane|yplane|zplane lo hi [contacts]
 //   fix ID group wall/gran/region[/opt] granular hooke ... mu region ID [contacts]
 FixWallGranOpt::FixWallGranOpt(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), idregion(nullptr), region(nullptr), slots(1), dt(0.0), ncontact(nullptr),
-    walls(nullptr), history(nullptr), row_set(nullptr), slot_of(nullptr), dynamic_groups(false),
-    members_nlocal(-1), batch(new HookeContact::Batch)
+    FixPerAtomStore(lmp, narg, arg, store_layout(lmp, narg, arg)), idregion(nullptr), region(nullptr),
+    slots(1), dt(0.0), state0(0), slot_of(nullptr), dynamic_groups(false), members_nlocal(-1),
+    batch(new HookeContact::Batch)
 {
   const bool region_style = utils::strmatch(arg[2], "^wall/gran/region");
   const std::string stock = region_style ? "wall/gran/region" : "wall/gran";
@@ -90,32 +90,20 @@ FixWallGranOpt::FixWallGranOpt(LAMMPS *lmp, int narg, char **arg) :
     }
   }
 
-  if (contacts) {
-    peratom_flag = 1;
-    size_peratom_cols = ROW;
-    peratom_freq = 1;
-  }
-  create_attribute = 1;
-  restart_peratom = 1;
+  state0 = contacts ? ROW : 0;
+  if (width != state0 + 2 + slots * (1 + HISTORY))
+    error->all(FLERR, "{}: the per-atom row does not fit the wall (region {} changed?)", what,
+               idregion ? idregion : "none");
   slot_of = new int[slots];
-  grow_arrays(atom->nmax);
-  atom->add_callback(Atom::GROW);
-  atom->add_callback(Atom::RESTART);
-  for (int i = 0; i < atom->nlocal; i++) set_arrays(i);
+  allocate();
+  if (contacts) size_peratom_cols = ROW;    // the stock fixes' contact row; the state follows it
 }
 
 FixWallGranOpt::~FixWallGranOpt()
 {
   if (copymode) return;
-  atom->delete_callback(id, Atom::GROW);
-  atom->delete_callback(id, Atom::RESTART);
   delete[] idregion;
   delete[] slot_of;
-  memory->destroy(ncontact);
-  memory->destroy(walls);
-  memory->destroy(history);
-  memory->destroy(row_set);
-  memory->destroy(array_atom);
   memory->destroy(touched.atoms);
 }
 
@@ -190,14 +178,14 @@ void FixWallGranOpt::gather_members()
   if (same_atoms) {
     if (peratom_flag)
       for (const int i : members)
-        if (row_set[i]) clear_row(i);
+        if (row_set(i)) clear_row(i);
     return;
   }
   const int *mask = atom->mask;
   members.resize(nlocal);
   int count = 0;
   for (int i = 0; i < nlocal; i++) {
-    if (peratom_flag && row_set[i]) clear_row(i);
+    if (peratom_flag && row_set(i)) clear_row(i);
     members[count] = i;
     count += (mask[i] & groupbit) != 0;
   }
@@ -208,12 +196,12 @@ void FixWallGranOpt::gather_members()
 void FixWallGranOpt::clear_row(int i)
 {
   for (int m = 0; m < ROW; m++) array_atom[i][m] = 0.0;
-  row_set[i] = 0;
+  row_set(i) = 0;
 }
 
 void FixWallGranOpt::store_row(int i, const double *force, const double *dx)
 {
-  if (!row_set[i]) touched.atoms[touched.count++] = i;    // (a second region contact: once)
+  if (!row_set(i)) touched.atoms[touched.count++] = i;    // (a second region contact: once)
   double *row = array_atom[i];
   const double *xi = atom->x[i];
   row[0] = 1.0;
@@ -224,7 +212,7 @@ void FixWallGranOpt::store_row(int i, const double *force, const double *dx)
   row[5] = xi[1] - dx[1];
   row[6] = xi[2] - dx[2];
   row[7] = atom->radius[i];
-  row_set[i] = 1;
+  row_set(i) = 1;
 }
 
 // fix wall/gran's planes (FixWallGran::post_force): the nearer of the two
@@ -306,7 +294,7 @@ void FixWallGranOpt::region_forces()
     const int nc = region_contacts.find(x[i], radi);
     if (nc > slots) error->one(FLERR, "{}: more contacts of one ball with region {} than it allows", what, idregion);
     if (nc == 0) {
-      ncontact[i] = 0;
+      contact_count(i) = 0;
       continue;
     }
     match_slots(i, nc);
@@ -344,42 +332,42 @@ void FixWallGranOpt::region_forces()
 // gets a new slot with a zero spring.
 void FixWallGranOpt::match_slots(int i, int nc)
 {
-  int *w = walls_of(i);
+  double *w = walls_of(i);
   double *h = history_of(i);
   const Region::Contact *contact = region->contact;
   if (nc == 1) {
     slot_of[0] = 0;
-    if (ncontact[i] == 0) {
-      ncontact[i] = 1;
+    if (contact_count(i) == 0) {
+      contact_count(i) = 1;
       w[0] = contact[0].iwall;
       h[0] = h[1] = h[2] = 0.0;
       return;
     }
-    if (ncontact[i] == 1 && contact[0].iwall == w[0]) return;
+    if (contact_count(i) == 1 && contact[0].iwall == w[0]) return;
   }
   int kept = 0;
-  while (kept < ncontact[i]) {
+  while (kept < contact_count(i)) {
     int m = 0;
     while (m < nc && contact[m].iwall != w[kept]) m++;
     if (m < nc) {
       kept++;
       continue;
     }
-    const int last = --ncontact[i];
+    const int last = static_cast<int>(--contact_count(i));
     for (int k = 0; k < HISTORY; k++) h[HISTORY * kept + k] = h[HISTORY * last + k];
     w[kept] = w[last];
   }
   // (LAMMPS files slot -> contact here and reads it as contact -> slot; the
   // two agree for up to two contacts, the most a ball meets in these scenes.
   // Kept as LAMMPS has it, so that the forces are LAMMPS's to the bit.)
-  const int old = ncontact[i];
+  const int old = static_cast<int>(contact_count(i));
   for (int inew = 0; inew < nc; inew++) {
     int m = 0;
     while (m < old && w[m] != contact[inew].iwall) m++;
     if (m < old) {
       slot_of[m] = inew;
     } else {
-      const int add = ncontact[i]++;
+      const int add = static_cast<int>(contact_count(i)++);
       slot_of[add] = inew;
       for (int k = 0; k < HISTORY; k++) h[HISTORY * add + k] = 0.0;
       w[add] = contact[inew].iwall;

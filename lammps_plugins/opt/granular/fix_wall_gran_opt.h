@@ -7,7 +7,7 @@
 #ifndef GRANULAR_AVALANCHES_FIX_WALL_GRAN_OPT_H
 #define GRANULAR_AVALANCHES_FIX_WALL_GRAN_OPT_H
 
-#include "fix.h"
+#include "fix_peratom_store.h"
 
 #include "contact_law.h"
 #include "region_contacts.h"
@@ -25,7 +25,7 @@ namespace LAMMPS_NS {
 
 class Region;
 
-class FixWallGranOpt : public Fix {
+class FixWallGranOpt : public FixPerAtomStore {
  public:
   static constexpr int HISTORY = 3;    // the tangential spring xi
   static constexpr int ROW = 8;        // the contact row: flag, force (3), contact point (3), radius
@@ -37,18 +37,15 @@ class FixWallGranOpt : public Fix {
   void setup(int) override;
   void post_force(int) override;
   void reset_dt() override;
-  double memory_usage() override;
   void *extract(const char *, int &) override;
 
-  void grow_arrays(int) override;
-  void copy_arrays(int, int, int) override;
-  void set_arrays(int) override;
-  int pack_exchange(int, double *) override;
-  int unpack_exchange(int, double *) override;
-  int pack_restart(int, double *) override;
-  void unpack_restart(int, int) override;
-  int size_restart(int) override;
-  int maxsize_restart() override;
+  // The per-atom row of the store (common/fix_peratom_store.h), which carries
+  // it through exchanges, sorting and restart files: with `contacts`, first
+  // the contact row (ROW columns, the fix's per-atom array); then the state,
+  // from column state0: the contact count, the row's set flag, the slots'
+  // sub-surfaces, their springs (slots x HISTORY). The count, sub-surfaces
+  // and springs go to restart files.
+  static StoreLayout store_layout(class LAMMPS *, int, char **);
 
  private:
   enum WallStyle { XPLANE = 0, YPLANE = 1, ZPLANE = 2, REGION = 3 };
@@ -62,12 +59,7 @@ class FixWallGranOpt : public Fix {
   int slots;               // contacts kept per atom: 1 for planes, the region's tmax
   double dt;
 
-  // per-atom: contacts in the history (planes: always 1 slot), their walls
-  // (region sub-surfaces), the springs, and whether the contact row is set
-  int *ncontact;
-  int *walls;              // nmax x slots
-  double *history;         // nmax x slots x 3
-  int *row_set;
+  int state0;              // the first state column of the store's row
   int *slot_of;            // the region's i-th contact's slot (one atom at a time)
 
   std::vector<int> members;    // the atoms of the group (gather_members)
@@ -76,10 +68,11 @@ class FixWallGranOpt : public Fix {
   int members_nlocal;
   std::unique_ptr<HookeContact::Batch> batch;    // region contacts solved together
 
-  int *walls_of(int i) const { return walls + static_cast<bigint>(i) * slots; }
-  double *history_of(int i) const { return history + static_cast<bigint>(i) * slots * HISTORY; }
-  int pack_contacts(int i, double *buf) const;
-  int unpack_contacts(int i, const double *buf);
+  // (counts and sub-surface indices are small integers, exact as doubles)
+  double &contact_count(int i) const { return store[i][state0]; }
+  double &row_set(int i) const { return store[i][state0 + 1]; }
+  double *walls_of(int i) const { return store[i] + state0 + 2; }
+  double *history_of(int i) const { return store[i] + state0 + 2 + slots; }
   void gather_members();
   void plane_forces();
   void region_forces();
