@@ -74,7 +74,7 @@ bench-scenes: setup
 	$(VPY) bench/bench_drum_error.py --np $(NP)
 
 # study 000 at the study's N: the three fronts sweeps (resumable), then the
-# report (results/000_fronts/, the "Study 000" section of decks/README.md)
+# report (results/000_fronts/, docs/study_000.md)
 study000: setup
 	$(VPY) -m workflows.sweeps.runner workflows/sweeps/fronts_circular_paper.toml --jobs $(NP)
 	$(VPY) -m workflows.sweeps.runner workflows/sweeps/fronts_triangle_paper.toml --jobs $(NP)
@@ -83,7 +83,7 @@ study000: setup
 
 # study 002 at the small preset: the repose protocol for the three particle
 # sets (about an hour on 2 cores; a finished run is kept), then the report
-# (results/002_drum/, the "Study 002" section of decks/README.md)
+# (results/002_drum/, docs/study_002.md)
 DRUM_PRESET ?= small
 study002: setup
 	@for s in round convex nonconvex; do \
@@ -103,7 +103,7 @@ crosscheck: setup liggghts
 # every published claim beside the committed products under results/ (out/scorecard.md, .json)
 scorecard: setup
 	$(VPY) -m workflows.publish.scorecard
-	$(VPY) -m workflows.publish.readme_tables --also README.md
+	$(VPY) -m workflows.publish.readme_tables
 
 clean:
 	$(MAKE) -C lammps_plugins clean

@@ -13,7 +13,7 @@ run in units of their scatter over seeds, and the deepest bed overlap of the
 deposit (the study keeps overlaps under 0.1 d_s). Results also go to
 out/bench/bidisperse_error.json, and the table to
 results/003_bidisperse/bench_bidisperse_error.md (--table), which `make
-scorecard` copies into decks/README.md ("Study 003"). --jobs N runs N decks
+scorecard` copies into docs/study_003.md. --jobs N runs N decks
 at a time (each on --np ranks): wall times then share the machine.
 """
 

@@ -16,7 +16,7 @@ the study's (Table 2, 100 N/m); the channel's stiffest is the small preset's
 of flow, out of reach of a 2-core machine.
 Outputs: the table on stdout, out/bench/scene_error/<scene>.json, and the
 committed table results/001_chute/bench_scene_error_<scene>.md (--table-dir),
-which `make scorecard` copies into decks/README.md ("Study 001").
+which `make scorecard` copies into docs/study_001.md.
 """
 
 from __future__ import annotations

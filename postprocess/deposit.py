@@ -3,7 +3,7 @@
 Why: without rolling resistance (study 003's contact law has none) a disc
 that leaves the mass rolls on a flat bed for ever, so by t* = 250 a share
 of the discs has rolled far past the deposit (how many and how far is
-measured in decks/README.md, "Measurements behind deck choices"). They
+measured in docs/deck_choices.md). They
 carry the whole-mass centre of mass downstream and lower mu = H_cm / L_cm.
 Study 003
 (section 4.4) measures the deposit length "without taking into account the

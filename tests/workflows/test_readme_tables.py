@@ -1,19 +1,20 @@
-"""workflows.publish.readme_tables: decks/README.md's measured tables come from results/, not from typing."""
+"""workflows.publish.readme_tables: the generated docs' measured tables come from results/, not from typing."""
 
 from workflows.engines.deck_runner import PROJECT_ROOT
-from workflows.publish.readme_tables import INCLUDED, TABLES, Included, Table, main, render, render_included
+from workflows.publish.readme_tables import GENERATED, INCLUDED, TABLES, Included, Table, main, render, render_included
 
-README = PROJECT_ROOT / "decks" / "README.md"
+README = PROJECT_ROOT / "docs" / "study_003.md"    # holds TABLES[0]
 
 
 def test_the_committed_readme_tables_match_the_committed_results():
     assert main(["--check"]) == 0
 
 
-def test_every_table_has_its_markers_in_the_readme():
-    text = README.read_text()
+def test_every_table_has_its_markers_in_one_generated_page():
+    texts = [p.read_text() for p in GENERATED]
     for table in TABLES + INCLUDED:
-        assert text.count(table.begin()) == 1 and text.count(table.end()) == 1, table.name
+        assert sum(t.count(table.begin()) for t in texts) == 1, table.name
+        assert sum(t.count(table.end()) for t in texts) == 1, table.name
 
 
 def test_a_typed_in_number_is_caught(tmp_path, capsys):
@@ -55,4 +56,5 @@ def test_an_included_benchmark_table_is_copied_as_it_stands(tmp_path):
 
 
 def test_the_project_readmes_verdict_counts_match_the_committed_results():
-    assert main(["--readme", str(README), "--also", str(PROJECT_ROOT / "README.md"), "--check"]) == 0
+    assert main(["--readme", str(PROJECT_ROOT / "README.md"), "--check"]) == 0
+    assert "<!-- verdicts: begin (make scorecard) -->" in (PROJECT_ROOT / "README.md").read_text()

@@ -41,7 +41,7 @@ ATOM_TYPES = 3
 # meets the next facet at the chord angle and loses energy to that small impact
 # (the loss per pass falls as 1/chords); at 5e-5 m (26 chords at 40 deg) a
 # ball rolling over the transition came out 0.25 % slower than on the LAMMPS
-# cylinder, at 1e-6 m (180 chords) 0.02 % (decks/README.md, "Second engine")
+# cylinder, at 1e-6 m (180 chords) 0.02 % (docs/study_001.md, "Second engine")
 ARC_TOLERANCE = 1e-6
 # largest facet edge on the planes [m] (workflows/geometry/chute_mesh.py)
 MAX_FACET = 0.05

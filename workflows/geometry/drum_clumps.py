@@ -1,7 +1,7 @@
 """Rigid clumps of discs that fill the polygons of study 002 (our shape model).
 
 LAMMPS has no polygon contact with Coulomb friction that can rotate with a
-drum (decks/README.md, "Study 002"), so each polygon becomes a rigid clump
+drum (docs/study_002.md), so each polygon becomes a rigid clump
 of equal discs of radius ``disc_radius``:
 
 * outline discs: centres on the polygon inset by ``disc_radius`` (mitred

@@ -1,6 +1,6 @@
 """A benchmark's table as a committed product: results/<study>/<name>.md, with what made it.
 
-A benchmark in bench/ that measures a table quoted by decks/README.md writes
+A benchmark in bench/ that measures a table quoted by a study page (docs/study_*.md) writes
 it here (``write_table``) as well as to stdout; ``make scorecard``
 (workflows/publish/readme_tables.py) then copies the file between the README's
 markers, so the README's speed-against-error tables are never typed in.

@@ -1,7 +1,7 @@
 """Rewrite one generated section of a Markdown file in place, between its two marker lines.
 
 The study reports (workflows/reports/fronts_report.py, workflows/reports/drum_report.py) own a
-section of decks/README.md each; the text between ``begin`` and ``end`` is
+study page each (docs/study_000.md, docs/study_002.md); the text between ``begin`` and ``end`` is
 replaced, or the section is appended when the markers are not there yet.
 """
 

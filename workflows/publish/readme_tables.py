@@ -1,6 +1,9 @@
-"""The measured tables of decks/README.md, generated from the committed sweep indexes under results/.
+"""The measured tables of the generated docs, from the committed sweep indexes under results/.
 
-    python -m workflows.publish.readme_tables [--readme decks/README.md] [--check]
+    python -m workflows.publish.readme_tables [--readme FILE ...] [--check]
+
+Without --readme it rewrites every file of GENERATED: the scorecard page,
+the study pages and the project README (its verdict counts).
 
 The scorecard's table goes between ``<!-- scorecard: begin (make
 scorecard) -->`` and ``<!-- scorecard: end -->``. Each table below groups one index's rows (status ok) by its case variables
@@ -199,15 +202,19 @@ def rewrite(readme: Path, root: Path = PROJECT_ROOT) -> str:
     return body
 
 
+GENERATED = [PROJECT_ROOT / "docs" / name for name in
+             ("scorecard.md", "study_000.md", "study_001.md", "study_002.md", "study_003.md", "deck_choices.md")]
+GENERATED.append(PROJECT_ROOT / "README.md")
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(prog="python -m workflows.publish.readme_tables", description=__doc__.splitlines()[0])
-    parser.add_argument("--readme", type=Path, default=PROJECT_ROOT / "decks" / "README.md")
-    parser.add_argument("--also", type=Path, action="append", default=[],
-                        help="another file with generated sections (repeatable)")
+    parser.add_argument("--readme", type=Path, action="append", default=None,
+                        help="a file with generated sections (repeatable; default: GENERATED)")
     parser.add_argument("--check", action="store_true", help="exit 1 if the README's tables are stale")
     args = parser.parse_args(argv)
     stale = 0
-    for readme in [args.readme, *args.also]:
+    for readme in args.readme or GENERATED:
         fresh = rewrite(readme)
         if args.check:
             if fresh != readme.read_text():

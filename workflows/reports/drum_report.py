@@ -1,5 +1,5 @@
 """Study 002's report: analyse the drum runs into results/002_drum/, draw the figures, and
-write the "Study 002" section of decks/README.md from those products.
+write docs/study_002.md's generated section from those products.
 
     python -m workflows.reports.drum_report [--out out/drum] [--results results/002_drum] [--preset small]
 
@@ -154,7 +154,7 @@ def main(argv=None) -> int:
     parser = argparse.ArgumentParser(prog="python -m workflows.reports.drum_report", description=__doc__.splitlines()[0])
     parser.add_argument("--out", type=Path, default=PROJECT_ROOT / "out" / "drum")
     parser.add_argument("--results", type=Path, default=PROJECT_ROOT / "results" / "002_drum")
-    parser.add_argument("--readme", type=Path, default=PROJECT_ROOT / "decks" / "README.md")
+    parser.add_argument("--readme", type=Path, default=PROJECT_ROOT / "docs" / "study_002.md")
     parser.add_argument("--preset", default="small", choices=["tiny", "small", "paper"])
     parser.add_argument("--revision", help="the commit whose decks made the runs, where run.json's "
                                            "git_revision (the launcher's checkout) is not it")

@@ -1,5 +1,5 @@
 """Study 000's report: analyse the fronts sweeps' runs into results/000_fronts/, draw the
-figures, and write the "Study 000" section of decks/README.md from those products.
+figures, and write docs/study_000.md from those products.
 
     python -m workflows.reports.fronts_report [--out out/sweeps] [--results results/000_fronts]
 
@@ -9,7 +9,7 @@ parameters; its product (scalars, heads, series; no fields) is written to
 ``results/000_fronts/<spec>/<label>.json`` with the run's variables and
 revision, and the sweep's index.csv beside them, so the committed products
 stand behind every number of the report. ``summary.json`` gathers the figures the section quotes; the
-section itself is rewritten between its markers in decks/README.md.
+section itself is rewritten between its markers in docs/study_000.md.
 """
 
 from __future__ import annotations
@@ -238,7 +238,7 @@ def main(argv=None) -> int:
     parser = argparse.ArgumentParser(prog="python -m workflows.reports.fronts_report", description=__doc__.splitlines()[0])
     parser.add_argument("--out", type=Path, default=PROJECT_ROOT / "out" / "sweeps")
     parser.add_argument("--results", type=Path, default=PROJECT_ROOT / "results" / "000_fronts")
-    parser.add_argument("--readme", type=Path, default=PROJECT_ROOT / "decks" / "README.md")
+    parser.add_argument("--readme", type=Path, default=PROJECT_ROOT / "docs" / "study_000.md")
     args = parser.parse_args(argv)
     summary: dict = {}
     summarisers = {"circular": summarise_circular, "linear": summarise_linear, "triangle": summarise_triangle}
