@@ -1,21 +1,29 @@
 """Scene reference values with tolerances from seed scatter (tests/reference/<scene>.yaml).
 
-    python -m workflows.checks.reference make SCENE [SCENE ...] [--seeds 1 2 3]   # regenerate, with provenance
-    python -m workflows.checks.reference check SCENE                                # run the reference seed, compare
+    python -m workflows.checks.reference make SCENE [SCENE ...] [--seeds 11 ... 18]  # regenerate, with provenance
+    python -m workflows.checks.reference check SCENE                                  # run the test seed, compare
+    python -m workflows.checks.reference sensitivity SCENE [SCENE ...]                # what the reference catches
 
 In the spirit of LAMMPS's unittest YAML files: each file holds the deck,
 its variables, the seeds measured and the one the test runs, the LAMMPS and
 plugin versions and the git revision that made it, and per quantity its
 reference value (the mean over the seeds), the values of every seed, their
-standard deviation and the tolerance, two standard deviations (a change that
-moves a quantity by more than twice the seeds' scatter is a physics change).
-The reference is the seeds' mean, not the test seed's own value: a change at
-round-off (an equivalent region, another summation order) sends a chaotic
-flow along a new path, a new draw from the seeds' distribution, and against
-an outlying seed's own value such a draw fails with no physics changed (the
-PSM's peak_middle: seed 1 at +1 sd).
-tests/scenes/test_reference_values.py runs each deck at its test seed and
-compares. A commit that regenerates a file must say why physics moved.
+standard deviation and the tolerance. The test seed (1) is not one of the
+seeds measured (at least 8), so its run is one new draw from their
+distribution, and the tolerance is the two-sided 99 % prediction bound on
+one such draw: t_{0.995}(n - 1) s sqrt(1 + 1/n), with s the seeds' sample
+standard deviation. A change at round-off (an equivalent region, another
+summation order) sends a chaotic flow along a new path, another draw,
+which passes; a change of physics moves the distribution itself.
+
+``sensitivity`` runs the test seed once per change of the scene's
+physics (each friction coefficient alone x 1.1, the stiffness x 0.5) and
+prints, per quantity, the shift from the reference in tolerance units: a
+change the reference catches has |shift| > 1 in at least one quantity. It
+writes results/reference_sensitivity/<scene>.md and assembles
+results/reference_sensitivity.md. tests/scenes/test_reference_values.py
+runs each deck at its test seed and compares. A commit that regenerates a
+file must say why physics moved.
 """
 
 from __future__ import annotations
@@ -33,7 +41,20 @@ import yaml
 from workflows.engines.deck_runner import PROJECT_ROOT, run_deck
 
 REFERENCE_DIR = PROJECT_ROOT / "tests" / "reference"
-TOLERANCE_SCATTERS = 2.0
+SENSITIVITY_DIR = PROJECT_ROOT / "results" / "reference_sensitivity"
+PREDICTION = 0.99        # the two-sided probability of the prediction bound on one draw
+MIN_SEEDS = 8
+TEST_SEED = 1
+DEFAULT_SEEDS = list(range(11, 19))
+
+
+def prediction_bound(values) -> float:
+    """Half-width of the two-sided PREDICTION interval for one new draw from the values' distribution."""
+    from scipy import stats
+
+    n = len(values)
+    s = float(np.std(values, ddof=1))
+    return float(stats.t.ppf(0.5 + PREDICTION / 2, n - 1)) * s * math.sqrt(1 + 1 / n)
 
 
 def dam_normal(angle_deg: float):
@@ -57,16 +78,28 @@ def channel_quantities(out: Path) -> dict:
     from postprocess.impact import Impact
     from postprocess.io.forcefile import read_force_file
 
+    from postprocess.io.dump import Trajectory
+    from postprocess.runout import Runout
+
     plate = Impact(normal=(1.0, 0.0, 0.0)).run([read_force_file(out / "forces.txt")]).results
-    return {"peak_plate_force": plate["peak_normal"], "time_of_peak": plate["time_of_peak"]}
+    # (density: CS4's, the deck's set here; the centre of mass's travel is not chaotic as the peak is)
+    runout = Runout(flow_axis="x", vertical_axis="z", density=2650.0).run(Trajectory([out / "dump.flow"])).results
+    return {"peak_plate_force": plate["peak_normal"], "time_of_peak": plate["time_of_peak"],
+            "impulse": plate["impulse_normal"], "travel_cm": runout["L_cm"]}
 
 
 def psm_quantities(out: Path) -> dict:
     from workflows.reports.psm_report import summarise
 
+    from postprocess.io.dump import Trajectory
+    from postprocess.runout import Runout
+
     summary = summarise(out)
     peaks = {f"peak_{name}": b["peak_normal"] for name, b in summary["buildings"].items()}
-    return {**peaks, "lateral_spread": summary["lateral_spread"]}
+    # (density: CS5's, psm.in's default set)
+    runout = Runout(flow_axis="x", vertical_axis="z", density=2970.0).run(Trajectory([out / "dump.flow"])).results
+    return {**peaks, "lateral_spread": summary["lateral_spread"], "mu_global": runout["mu_global"],
+            "runout_front": runout["front"]}
 
 
 def bidisperse_quantities(out: Path) -> dict:
@@ -81,10 +114,10 @@ def bidisperse_quantities(out: Path) -> dict:
             "runaway_count": runout["runaway_count"], "gini_small": gini["gini_small"]}
 
 
-def heap_quantities(out: Path, seed: int) -> dict:
+def heap_quantities(out: Path, seed: int, extra: dict) -> dict:
     from workflows.checks.validation import heap_angles
 
-    angles = heap_angles(out, seed=seed)
+    angles = heap_angles(out, seed=seed, **extra)
     return {"angle_free": angles["free"], "angle_retarded": angles["retarded"]}
 
 
@@ -119,12 +152,72 @@ SCENES = {
 }
 
 
-def measure(scene: str, seed: int, out: Path) -> dict:
+# scene -> the changes of physics the reference must see: (what, the variables that make it), and the
+# coefficients it cannot feel, with the reason. Each friction coefficient changes alone.
+_STUDY_001 = [("ball-ball friction x 1.1", {"mu_bb_factor": 1.1}), ("ball-wall friction x 1.1", {"mu_bw_factor": 1.1}),
+              ("side-wall friction x 1.1", {"mu_side": 0.11}), ("stiffness x 0.5", {"kn_factor": 0.5})]
+SENSITIVITY = {
+    "chute": (_STUDY_001, {}),
+    "psm": (_STUDY_001, {}),
+    "channel": ([("ball-ball friction x 1.1", {"mu_bb_factor": 1.1}), ("side-wall friction x 1.1", {"mu_side": 0.11}),
+                 ("stiffness x 0.5", {"kn_factor": 5e-4})],
+                {"ball-wall friction": "CS4's is infinite (Table 1: no ball-wall sliding; 1e6 in the deck), "
+                                       "so x 1.1 changes nothing"}),
+    "bidisperse": ([("friction x 1.1 (discs and walls: one coefficient, Table 1)", {"mu": 0.55}),
+                    ("stiffness x 0.5", {"kL": 0.05})], {}),
+    "bidisperse_small": ([("friction x 1.1 (discs and walls: one coefficient, Table 1)", {"mu": 0.55}),
+                          ("stiffness x 0.5", {"kL": 0.05})], {}),
+    "heap": ([("friction x 1.1 (discs and walls)", {"mu": 0.77}), ("stiffness x 0.5", {"kn": 5e3})], {}),
+    "drum": ([("friction x 1.1 (particles and drum: one coefficient, Table 1)", {"mu": 0.55}),
+              ("stiffness x 0.5", {"k_scale": 0.005})], {}),
+}
+
+
+def measure(scene: str, seed: int, out: Path, extra: dict | None = None) -> dict:
     deck, variables, seed_variable, quantities = SCENES[scene]
     if scene == "heap":    # two runs (free and retarded rotation), made by workflows.checks.validation
-        return {k: float(v) for k, v in quantities(out, seed).items()}
-    run_deck(deck, out, {**variables, seed_variable: seed}, timeout=1800)
+        return {k: float(v) for k, v in quantities(out, seed, extra or {}).items()}
+    run_deck(deck, out, {**variables, seed_variable: seed, **(extra or {})}, timeout=1800)
     return {k: float(v) for k, v in quantities(out).items()}
+
+
+def sensitivity(scene: str) -> str:
+    """The shift of each quantity, in tolerance units, under each change of SENSITIVITY[scene]."""
+    reference = load(scene)
+    changes, unfelt = SENSITIVITY[scene]
+    names = list(reference["quantities"])
+    rows = []
+    with tempfile.TemporaryDirectory() as tmp:
+        base = measure(scene, reference["seed"], Path(tmp) / "base")
+        runs = [("none (the test seed)", base)]
+        for k, (what, variables) in enumerate(changes):
+            runs.append((what, measure(scene, reference["seed"], Path(tmp) / f"change{k}", variables)))
+    for what, measured in runs:
+        shifts = [(measured[n] - reference["quantities"][n]["reference"]) / reference["quantities"][n]["tolerance"]
+                  if reference["quantities"][n]["tolerance"] > 0 else math.inf for n in names]
+        caught = "yes" if any(abs(x) > 1 for x in shifts) else "no"
+        rows.append(f"| {what} | " + " | ".join(f"{x:+.2f}" for x in shifts) + f" | {caught} |")
+    lines = [f"## {scene}", "", f"`{reference['deck']}`, preset {reference['preset']}, test seed {reference['seed']} "
+             f"against the mean of seeds {reference['seeds_measured'][0]}-{reference['seeds_measured'][-1]}; "
+             "each cell is (value - reference) / tolerance, |x| > 1 is caught.", "",
+             "| change | " + " | ".join(names) + " | caught |", "|---" * (len(names) + 2) + "|", *rows]
+    for what, why in unfelt.items():
+        lines += ["", f"Not felt: {what}: {why}."]
+    return "\n".join(lines) + "\n"
+
+
+def write_sensitivity(scene: str, text: str) -> Path:
+    from postprocess.io.output import write_atomic
+
+    SENSITIVITY_DIR.mkdir(parents=True, exist_ok=True)
+    write_atomic(SENSITIVITY_DIR / f"{scene}.md", text.encode())
+    parts = [p.read_text() for p in sorted(SENSITIVITY_DIR.glob("*.md"))]
+    head = ("# What each scene reference catches\n\nWritten by `python -m workflows.checks.reference sensitivity "
+            "SCENE` (workflows/checks/reference.py): the test seed rerun once per change of physics, each "
+            "quantity's shift from the reference in units of its tolerance.\n\n")
+    path = SENSITIVITY_DIR.parent / "reference_sensitivity.md"
+    write_atomic(path, (head + "\n".join(parts)).encode())
+    return path
 
 
 def make(scene: str, seeds: list[int]) -> Path:
@@ -138,19 +231,19 @@ def make(scene: str, seeds: list[int]) -> Path:
                 values.setdefault(name, []).append(value)
     quantities = {}
     for name, vals in values.items():
-        scatter = float(np.std(vals, ddof=1)) if len(vals) > 1 else 0.0
-        quantities[name] = {"reference": float(np.mean(vals)), "tolerance": TOLERANCE_SCATTERS * scatter,
-                            "scatter": scatter, "values": vals}
+        quantities[name] = {"reference": float(np.mean(vals)), "tolerance": prediction_bound(vals),
+                            "scatter": float(np.std(vals, ddof=1)), "values": vals}
     import lammps_plugins
 
     record = {"deck": deck, "preset": variables.get("preset", "tiny"), "variables": variables,
               "seed_variable": seed_variable,
-              "seed": seeds[0], "seeds_measured": seeds, "lammps_version": metadata.version("lammps"),
+              "seed": TEST_SEED, "seeds_measured": seeds, "lammps_version": metadata.version("lammps"),
               "plugin_version": metadata.version("granular-avalanches"),
-              "git_revision": lammps_plugins._git_revision(),
+              "git_revision": lammps_plugins._git_revision(), "tree_dirty": _tree_dirty(),
               "made": datetime.date.today().isoformat(),
               "reference_rule": "the mean over the seeds measured",
-              "tolerance_rule": f"{TOLERANCE_SCATTERS:g} x the standard deviation over the seeds measured",
+              "tolerance_rule": f"the two-sided {100 * PREDICTION:g} % prediction bound on one draw: "
+                                f"t(n - 1) s sqrt(1 + 1/n) over the n seeds measured (the test seed not among them)",
               "quantities": quantities}
     REFERENCE_DIR.mkdir(parents=True, exist_ok=True)
     path = REFERENCE_DIR / f"{scene}.yaml"
@@ -158,6 +251,18 @@ def make(scene: str, seeds: list[int]) -> Path:
 
     write_atomic(path, yaml.safe_dump(record, sort_keys=False).encode())
     return path
+
+
+def _tree_dirty() -> bool | None:
+    """Whether the working tree differs from its commit (None when git cannot say)."""
+    import subprocess
+
+    try:
+        out = subprocess.run(["git", "-C", str(PROJECT_ROOT), "status", "--porcelain", "--untracked-files=no"],
+                             capture_output=True, text=True, timeout=10, check=True)
+    except (OSError, subprocess.SubprocessError):
+        return None
+    return bool(out.stdout.strip())
 
 
 def load(scene: str) -> dict:
@@ -174,22 +279,30 @@ def compare(reference: dict, measured: dict) -> list[str]:
         delta = measured[name] - q["reference"]
         if not abs(delta) <= q["tolerance"]:
             faults.append(f"{name} = {measured[name]:.6g}, reference {q['reference']:.6g} +- "
-                          f"{q['tolerance']:.3g} (2 x seed scatter {q['scatter']:.3g}): off by {delta:+.3g}")
+                          f"{q['tolerance']:.3g} (prediction bound; seeds' sd {q['scatter']:.3g}): off by {delta:+.3g}")
     return faults
 
 
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(prog="python -m workflows.checks.reference", description=__doc__.splitlines()[0])
-    parser.add_argument("action", choices=["make", "check"])
+    parser.add_argument("action", choices=["make", "check", "sensitivity"])
     parser.add_argument("scenes", nargs="+", choices=sorted(SCENES))
-    parser.add_argument("--seeds", nargs="+", type=int, default=[1, 2, 3])
+    parser.add_argument("--seeds", nargs="+", type=int, default=DEFAULT_SEEDS)
     args = parser.parse_args(argv)
+    if args.action == "make":
+        if len(args.seeds) < MIN_SEEDS:
+            parser.error(f"a reference needs the scatter of at least {MIN_SEEDS} seeds, got {len(args.seeds)}")
+        if TEST_SEED in args.seeds:
+            parser.error(f"the test seed {TEST_SEED} must not be one of the seeds measured")
     status = 0
     for scene in args.scenes:
         if args.action == "make":
-            if len(args.seeds) < 3:
-                parser.error("a reference needs the scatter of at least 3 seeds")
             print(f"{scene}: {make(scene, args.seeds)}")
+            continue
+        if args.action == "sensitivity":
+            text = sensitivity(scene)
+            print(text)
+            print(f"written: {write_sensitivity(scene, text)}")
             continue
         reference = load(scene)
         with tempfile.TemporaryDirectory() as tmp:

@@ -132,15 +132,15 @@ def rolling_onset(mu_roll: float, out: Path, nprocs: int = 1, iterations: int = 
                  0.5 * (lo + hi), abs_tol=1.0)
 
 
-def heap_angles(out: Path, nprocs: int = 1, seed: int | None = None) -> dict[str, float]:
+def heap_angles(out: Path, nprocs: int = 1, seed: int | None = None, **variables_extra) -> dict[str, float]:
     """Angle of repose [deg] of the poured heap with free and with retarded rotation
-    (the deck's own seed unless one is given)."""
+    (the deck's own seed unless one is given; ``variables_extra``: more deck variables)."""
     from postprocess.io.dump import read_last
     from postprocess.repose import heap_angle
 
     angles = {}
     for rotation in ("free", "retarded"):
-        variables = {"rotation": rotation, **({"seed": seed} if seed is not None else {})}
+        variables = {"rotation": rotation, **({"seed": seed} if seed is not None else {}), **variables_extra}
         run = run_deck(_deck("heap"), out / rotation, variables, nprocs)
         final = read_last(run.out / "final.dump")
         angles[rotation] = heap_angle(final["x"], final["y"], final["radius"])["mean"]
