@@ -127,7 +127,7 @@ def test_summary_measures_show_their_criterion_but_claim_nothing_on_one_run(tmp_
     summary = {"triangle": {"small": {"head_to_tail": 2.0}, "large": {"head_to_tail": 1.2}}}
     (tmp_path / "results" / "summary.json").write_text(json.dumps(summary))
     row = evaluate(claim(kind="effect", measure="head_tail", source="results/summary.json"), tmp_path)
-    assert row["verdict"] == v.SINGLE_RUN and row["notes"] == {"criterion met": False}
+    assert row["verdict"] == v.SINGLE_RUN and row["notes"]["criterion met"] is False
     assert row["measured"] == {"small": 2.0, "large": 1.2}
 
 

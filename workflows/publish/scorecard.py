@@ -63,10 +63,28 @@ def judge_claim(claim: dict, path: Path) -> v.Judgement:
     return judge(claim, path)
 
 
+def staleness(path: Path) -> list[str] | None:
+    """The inputs changed since the product beside ``path`` was made; None when its provenance
+    records no inputs (products written before provenance did)."""
+    from workflows.sweeps.provenance import changed_inputs
+
+    record = path.parent / "provenance.json"
+    if not record.exists():
+        return None
+    return changed_inputs(json.loads(record.read_text()))    # (the inputs are this checkout's files)
+
+
 def evaluate(claim: dict, root: Path = PROJECT_ROOT) -> dict:
     """One row of scorecard.json for one claim."""
     path = root / claim["source"]
     judged = judge_claim(claim, path) if path.exists() else v.Judgement(v.NOT_RUN)
+    if judged.verdict != v.NOT_RUN:
+        changed = staleness(path)
+        if changed is None:
+            judged.notes = {**judged.notes, "provenance": "records no inputs; staleness unknown"}
+        elif changed:
+            judged.notes = {**judged.notes, "changed inputs": changed[:5] + (["..."] if len(changed) > 5 else [])}
+            judged.verdict = v.STALE
     published = claim["published"] if isinstance(claim["published"], (int, float)) else None
     return {"study": claim["study"], "claim_id": claim["id"], "kind": claim["kind"],
             "quantity": claim["quantity"], "ours": claim.get("ours"),

@@ -24,6 +24,9 @@ standard error is SE = s / sqrt(n). A claim's kind fixes its test:
   overlaps published +- band; ``differs`` when it is clear of it.
 - ``single run``: fewer than 3 seeds in a group that a verdict needs; the
   value is shown and nothing is claimed.
+- ``stale``: an input file the product's runs read (decks, plugins,
+  analyses) has changed since (workflows/sweeps/provenance.py); the value
+  is shown and nothing is claimed until the product is made again.
 """
 
 from __future__ import annotations
@@ -36,8 +39,8 @@ from scipy import stats
 
 AGREES, DIFFERS = "agrees", "differs"
 REPRODUCED, CONTRARY = "reproduced", "contrary"
-NOT_RESOLVED, SINGLE_RUN, NOT_RUN = "not resolved", "single run", "not run"
-VERDICTS = (AGREES, DIFFERS, REPRODUCED, CONTRARY, NOT_RESOLVED, SINGLE_RUN, NOT_RUN)
+NOT_RESOLVED, SINGLE_RUN, NOT_RUN, STALE = "not resolved", "single run", "not run", "stale"
+VERDICTS = (AGREES, DIFFERS, REPRODUCED, CONTRARY, NOT_RESOLVED, SINGLE_RUN, NOT_RUN, STALE)
 MIN_SEEDS = 3
 ALPHA = 0.05
 

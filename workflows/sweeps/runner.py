@@ -215,11 +215,13 @@ def provenance(spec: Spec, out: Path) -> dict:
             info = json.loads(record.read_text())
             runs[spec.key(point)] = {k: info.get(k) for k in ("git_revision", "lammps_version", "plugin_version",
                                                               "nprocs", "finished", "wall_s")}
+    from workflows.sweeps.provenance import record
+
     path = spec.path.resolve()
     return {"spec": str(path.relative_to(PROJECT_ROOT) if path.is_relative_to(PROJECT_ROOT) else path),
             "name": spec.name, "deck": str(spec.deck.relative_to(PROJECT_ROOT)), "preset": spec.preset,
             "nprocs": spec.nprocs, "commits": sorted({r["git_revision"] for r in runs.values() if r["git_revision"]}),
-            "runs": runs}
+            **record(), "runs": runs}
 
 
 def make_plots(spec: Spec, rows: list[dict], out: Path) -> list[Path]:
