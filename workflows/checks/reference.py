@@ -254,15 +254,15 @@ def make(scene: str, seeds: list[int]) -> Path:
 
 
 def _tree_dirty() -> bool | None:
-    """Whether the working tree differs from its commit (None when git cannot say)."""
+    """Whether the run's inputs differ from their commit (None when git cannot say)."""
     import subprocess
 
+    from workflows.sweeps.provenance import tree_dirty
+
     try:
-        out = subprocess.run(["git", "-C", str(PROJECT_ROOT), "status", "--porcelain", "--untracked-files=no"],
-                             capture_output=True, text=True, timeout=10, check=True)
+        return tree_dirty()
     except (OSError, subprocess.SubprocessError):
         return None
-    return bool(out.stdout.strip())
 
 
 def load(scene: str) -> dict:

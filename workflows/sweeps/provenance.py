@@ -36,7 +36,9 @@ def input_blobs(root: Path = PROJECT_ROOT) -> dict[str, str]:
 
 
 def tree_dirty() -> bool:
-    return bool(_git("status", "--porcelain", "--untracked-files=no").strip())
+    """Whether a tracked input (INPUT_ROOTS) differs from its commit; products and references written
+    meanwhile do not count, or writing one would mark the next dirty."""
+    return bool(_git("status", "--porcelain", "--untracked-files=no", "--", *INPUT_ROOTS).strip())
 
 
 def machine() -> dict:
