@@ -5,37 +5,63 @@ variables:
 seed_variable: seed
 seed: 1
 seeds_measured:
-- 1
-- 2
-- 3
+- 11
+- 12
+- 13
+- 14
+- 16
+- 17
+- 18
+- 19
+- 20
 lammps_version: 2025.7.22.4.0
 plugin_version: 0.1.0
-git_revision: f05a20796e1a
-made: '2026-12-16'
+git_revision: c4781d1c6ad2
+tree_dirty: false
+made: '2026-12-24'
 reference_rule: the mean over the seeds measured
-tolerance_rule: 2 x the standard deviation over the seeds measured
+tolerance_rule: 'the two-sided 99 % prediction bound on one draw: t(n - 1) s sqrt(1
+  + 1/n) over the n seeds measured (the test seed not among them)'
 quantities:
   final_surface_angle:
-    reference: 4.625726267447529
-    tolerance: 5.224268307278244
-    scatter: 2.612134153639122
+    reference: 1.5437079436139827
+    tolerance: 15.163377114349048
+    scatter: 4.287207761706544
     values:
-    - 1.7920135695720774
-    - 6.937456404152303
-    - 5.1477088286182076
+    - 3.6315132598399344
+    - -1.318546355231697
+    - 9.263029532025536
+    - -2.282217609576629
+    - 6.980844843821237
+    - 1.033214270482193
+    - 0.2566989753718862
+    - -0.11141971446876979
+    - -3.5597457097378475
   final_com_x:
-    reference: 0.008112717240666666
-    tolerance: 0.005330386761114128
-    scatter: 0.002665193380557064
+    reference: 0.0021871644258666667
+    tolerance: 0.011223912124978001
+    scatter: 0.0031733856393628044
     values:
-    - 0.005095516266
-    - 0.009096313476
-    - 0.01014632198
+    - 0.003040146327
+    - 0.000224131514
+    - 0.008616250044
+    - -0.001900447096
+    - -0.0006765833812
+    - 0.003651279354
+    - 0.004491910468
+    - 0.001093467596
+    - 0.001144325007
   final_com_y:
-    reference: -0.08884640267666666
-    tolerance: 0.006850868345226656
-    scatter: 0.003425434172613328
+    reference: -0.0909387523811111
+    tolerance: 0.0071018221955676765
+    scatter: 0.0020079291710212548
     values:
-    - -0.09211186007
-    - -0.08528075125
-    - -0.08914659671
+    - -0.09013178951
+    - -0.09136770132
+    - -0.09155080272
+    - -0.09094148236
+    - -0.08809660146
+    - -0.09484959303
+    - -0.09117197238
+    - -0.08837584428
+    - -0.09196298437
