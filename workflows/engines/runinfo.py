@@ -2,11 +2,14 @@
 
 Called by ``decks/include/run_json.in`` through LAMMPS ``shell`` (rank 0 only):
 
-    python -m workflows.engines.runinfo OUTDIR SCENE NPROCS WALL_S
+    python -m workflows.engines.runinfo OUTDIR SCENE NPROCS WALL_S [STEP]
 
 It reads ``OUTDIR/.variables.txt`` (``info variables`` output), writes
 ``OUTDIR/run.json`` under a temporary name and renames it, then removes the
-listing.
+listing. With STEP (the last step), it closes the run's last segment in
+``OUTDIR/checkpoint/index.json`` (workflows.engines.checkpoint) and writes
+the segments: one per run of the deck, a resumed run's included, and
+``wall_s`` their sum.
 """
 
 from __future__ import annotations
@@ -18,11 +21,12 @@ import time
 from pathlib import Path
 
 from postprocess.io.output import write_json
+from workflows.engines.checkpoint import finish
 
 # "Variable[  3]: name,   style = index,   def = value"
 _LINE = re.compile(r"^Variable\[\s*\d+\]:\s*(\S+?),\s*style\s*=\s*(\S+?),\s*def\s*=\s?(.*)$")
 # bookkeeping variables of the include files, not the user's parameters
-_INTERNAL = re.compile(r"^(run_t[01]|ga_python|guard_.*)$")
+_INTERNAL = re.compile(r"^(run_t[01]|ga_python|guard_.*|ckpt_.*)$")
 
 
 def parse_variables(text: str) -> dict[str, str]:
@@ -47,10 +51,11 @@ def recorded_number(record: dict, name: str) -> float:
 
 
 def main(argv: list[str]) -> int:
-    if len(argv) != 4:
-        print("usage: python -m workflows.engines.runinfo OUTDIR SCENE NPROCS WALL_S", file=sys.stderr)
+    if len(argv) not in (4, 5):
+        print("usage: python -m workflows.engines.runinfo OUTDIR SCENE NPROCS WALL_S [STEP]", file=sys.stderr)
         return 2
     out, scene, nprocs, wall = Path(argv[0]), argv[1], int(argv[2]), float(argv[3])
+    segments = finish(out, int(argv[4]), wall) if len(argv) == 5 else []
     listing = out / ".variables.txt"
     try:
         variables = parse_variables(listing.read_text(errors="replace"))
@@ -66,7 +71,8 @@ def main(argv: list[str]) -> int:
         "plugin_version": os.environ.get("GA_PLUGIN_VERSION", "unknown"),
         "git_revision": os.environ.get("GA_GIT_REV", "unknown"),
         "nprocs": nprocs,
-        "wall_s": wall,
+        "wall_s": round(sum(s["wall_s"] for s in segments), 3) if segments else wall,
+        "segments": segments,
         "finished": time.strftime("%Y-%m-%dT%H:%M:%S%z"),
     }
     write_json(out / "run.json", record, sort_keys=True)
