@@ -316,6 +316,84 @@ def test_a_deck_past_its_timeout_leaves_no_process_behind(tmp_path):
     from workflows.engines.deck_runner import run_deck
 
     out = tmp_path / "slow"
+    # (dt 2e-10: 4 million steps, some 20 s on 2 ranks here, past the 3 s however fast the machine)
     with pytest.raises(subprocess.TimeoutExpired):
-        run_deck(DECK, out, {"dt": 2e-9}, nprocs=2, timeout=3)
+        run_deck(DECK, out, {"dt": 2e-10}, nprocs=2, timeout=3)
     assert processes_naming(str(out)) == []
+
+
+BIDISPERSE_TWO = ('name = "bd2"\ndeck = "decks/bidisperse.in"\npreset = "tiny"\n'
+                  '[fixed]\ncheckpoint_every = 2000\n[grid]\nvs = [0.3, 0.6]\n'
+                  '[[analyses]]\nname = "runout"\nfiles = ["dump.initial", "dump.final"]\n'
+                  'params = { vertical_axis = "y" }\nkeys = ["mu_global", "L_cm"]\n')
+
+
+def test_a_sweep_killed_mid_run_resumes_that_run_from_its_checkpoint(tmp_path):
+    spec = tmp_path / "bd2.toml"
+    spec.write_text(BIDISPERSE_TWO)
+    assert main([str(spec), "--out", str(tmp_path / "whole")]) == 0
+    out = tmp_path / "out"
+    proc = subprocess.Popen([sys.executable, "-m", "workflows.sweeps.runner", str(spec), "--out", str(out)],
+                            cwd=ROOT, start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.time() + 120
+    killed_at = None
+    while time.time() < deadline and proc.poll() is None:
+        for index_file in out.glob("runs/*/checkpoint/index.json"):
+            try:
+                sealed = json.loads(index_file.read_text())["checkpoints"]
+            except (OSError, ValueError):
+                continue
+            if sealed and sealed[-1]["stage"] >= 3:    # in the flow, the release's stage
+                os.killpg(proc.pid, signal.SIGKILL)
+                killed_at = (index_file.parents[1].name, sealed[-1]["step"])
+                break
+        if killed_at:
+            break
+        time.sleep(0.005)
+    proc.wait()
+    assert killed_at is not None, "the kill must land in a run's flow"
+    key, step = killed_at
+    assert main([str(spec), "--out", str(out)]) == 0
+    log = (out / "runs" / key / "attempts.log").read_text().split()
+    assert log[1::2] == ["start", "resume"]
+    segments = json.loads((out / "runs" / key / "run.json").read_text())["segments"]
+    assert [s["first_step"] for s in segments] == [0, step]
+    resumed, whole = index(out), index(tmp_path / "whole")
+    for row in resumed:
+        assert row["segments"] == ("2" if row["key"] == key else "1")
+    # serial bidisperse resumes to the same bytes: the same mu and L_cm to the last digit
+    drop = ("wall_s", "segments")
+    assert [{k: v for k, v in r.items() if k not in drop} for r in resumed] == \
+        [{k: v for k, v in r.items() if k not in drop} for r in whole]
+
+
+def test_max_wall_s_sweeps_stop_and_the_next_one_carries_on(tmp_path, monkeypatch):
+    import workflows.sweeps.runner as runner
+
+    # a run starts with at least 7 s left and gets what is left of 9 s: at most 4 s of run (the
+    # deck keeps 5 s for its checkpoint), in runs of several seconds
+    monkeypatch.setattr(runner, "MIN_WALL_S", 7.0)
+    spec = tmp_path / "bd2.toml"
+    spec.write_text(BIDISPERSE_TWO.replace("checkpoint_every = 2000", "checkpoint_every = 2000\nt_end = 300"))
+    out = tmp_path / "out"
+    assert main([str(spec), "--out", str(out), "--max-wall-s", "9"]) == 1
+    assert {r["status"] for r in index(out)} == {"missing"}
+    for _ in range(30):
+        if main([str(spec), "--out", str(out), "--max-wall-s", "9"]) == 0:
+            break
+    rows = index(out)
+    assert [r["status"] for r in rows] == ["ok", "ok"] and all(int(r["segments"]) >= 2 for r in rows)
+
+
+def test_job_array_tasks_share_the_points_and_fill_one_index(tmp_path, capsys):
+    spec = write_spec(tmp_path, FOUR)
+    out = tmp_path / "out"
+    assert main([str(spec), "--out", str(out), "--task", "1/2"]) == 0
+    assert [r["status"] for r in index(out)] == ["missing", "ok", "missing", "ok"]
+    assert main([str(spec), "--out", str(out), "--task", "0/2"]) == 0
+    assert [r["status"] for r in index(out)] == ["ok"] * 4
+    for bad in ("2/2", "1", "a/b"):
+        with pytest.raises(SystemExit) as stop:
+            main([str(spec), "--out", str(out), "--task", bad])
+        assert stop.value.code == 2
+        assert f"--task must be I/N with 0 <= I < N, got '{bad}'" in capsys.readouterr().err

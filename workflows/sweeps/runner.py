@@ -9,8 +9,11 @@ point. Each stage has its own product, written under a temporary name and
 renamed, as in the ``row`` workflow tool:
 
 * **ran**: the deck's own ``run.json`` (it is the last thing a deck writes).
-  A folder without it is a run that was killed or failed: it is cleared and
-  run again. A folder with it is never deleted.
+  A folder without it is a run that was killed, stopped or failed: one that
+  holds a checkpoint (``checkpoint/index.json``, decks/include/checkpoint.in)
+  goes on from it with ``-var resume 1``; any other is cleared and run
+  again. A folder with ``run.json`` is never deleted. ``segments`` in the
+  index counts the deck runs that made each result (1: not resumed).
 * **analysed**: ``products.json`` (the spec's scalars, ``wall_s`` of the
   deck run, ``status``). A failed analysis leaves ``failed.json`` (stage
   ``analyse``, the error) beside the run's files, and the next sweep
@@ -27,7 +30,13 @@ the runs in flight. ``--reanalyse`` runs the analyses again on every run
 that ran (after an analysis gained a key), recording failures the same way.
 SIGTERM or Ctrl-C ends the sweep with its workers and their deck runs
 (mpirun, the LAMMPS ranks): nothing is left running, and the next sweep
-starts the interrupted runs afresh.
+resumes the interrupted runs from their checkpoints. ``--max-wall-s S``
+gives each deck run what is left of S seconds from the sweep's start as
+``-var max_wall_s``: a run that reaches it checkpoints and stops (status
+``missing`` in the index), no new run starts in the last minute, and the
+next sweep carries on, as a batch job's next task does (README, "Long runs").
+``--task I/N`` runs only the points whose place in the spec is I modulo N,
+one task of a job array; the index always lists every point.
 """
 
 from __future__ import annotations
@@ -81,31 +90,67 @@ def _files(run_dir: Path, pattern) -> list[Path]:
     return files
 
 
+# the deck's exit status when -var max_wall_s stopped it after a checkpoint (decks/include/checkpoint_run.in;
+# 75 is EX_TEMPFAIL of sysexits.h: a temporary stop, to be run again)
+STOPPED_FOR_TIME = 75
+# no deck run starts with less than this left of --max-wall-s
+MIN_WALL_S = 60.0
+
+
+def _resumable(run_dir: Path) -> bool:
+    from workflows.engines.checkpoint import load_index
+
+    try:
+        index = load_index(run_dir)
+    except (OSError, ValueError):
+        return False
+    return bool(index and index.get("checkpoints"))
+
+
 def run_point(deck: str, preset: str, point: dict, run_dir: str, analyses: list[AnalysisSpec], key: str,
-              root: str | None = None, nprocs: int = 1) -> dict:
-    """One task: run the deck unless it ran, then analyse; products.json or failed.json."""
+              root: str | None = None, nprocs: int = 1, deadline: float | None = None) -> dict:
+    """One task: run the deck unless it ran, then analyse; products.json or failed.json.
+
+    ``deadline`` (seconds since the epoch) ends the deck run by -var max_wall_s; a run
+    stopped so returns status ``stopped`` and leaves its folder for the next sweep."""
     run_dir = Path(run_dir)
     products = run_dir / "products.json"
     if products.exists():
         return json.loads(products.read_text())
     record = {"key": key, "variables": point, "preset": preset}
     if not (run_dir / "run.json").exists():
-        if run_dir.exists():    # killed or failed mid-run before: start clean
-            shutil.rmtree(run_dir)
-        run_dir.mkdir(parents=True)
+        variables = {**point, "preset": preset}
+        resume = run_dir.exists() and _resumable(run_dir)
+        if resume:
+            variables["resume"] = 1
+            (run_dir / "failed.json").unlink(missing_ok=True)
+        else:
+            if run_dir.exists():    # killed or failed before its first checkpoint: start clean
+                shutil.rmtree(run_dir)
+            run_dir.mkdir(parents=True)
+        if deadline is not None:
+            left = deadline - time.time()
+            if left < MIN_WALL_S:
+                return {**record, "status": "stopped"}
+            variables["max_wall_s"] = round(left, 1)
         with open(run_dir / "attempts.log", "a") as log:
-            log.write(f"{time.strftime('%Y-%m-%dT%H:%M:%S')} start\n")
+            log.write(f"{time.strftime('%Y-%m-%dT%H:%M:%S')} {'resume' if resume else 'start'}\n")
         start = time.perf_counter()
         # a task launched by mpi4py.futures must not hand its PMI environment to lmp
         env_backup = {k: os.environ.pop(k) for k in list(os.environ)
                       if k.startswith(("PMI_", "MPI_LOCALNRANKS", "HYDRA_"))}
         try:
-            run_deck(deck, run_dir, {**point, "preset": preset}, nprocs=nprocs, timeout=3600,
-                     root=root or PROJECT_ROOT)
-        except Exception as exc:    # DeckError, a timeout: a failed run, recorded, the sweep goes on
-            tail = exc.output[-3000:] if isinstance(exc, DeckError) else f"{type(exc).__name__}: {exc}"
+            run_deck(deck, run_dir, variables, nprocs=nprocs, timeout=3600, root=root or PROJECT_ROOT)
+        except DeckError as exc:
+            if exc.returncode == STOPPED_FOR_TIME:
+                return {**record, "status": "stopped"}
             record.update(status="failed", stage="run", wall_s=round(time.perf_counter() - start, 3),
-                          log_tail=tail)
+                          log_tail=exc.output[-3000:])
+            write_json(run_dir / "failed.json", record, sort_keys=True)
+            return record
+        except Exception as exc:    # a timeout: a failed run, recorded, the sweep goes on
+            record.update(status="failed", stage="run", wall_s=round(time.perf_counter() - start, 3),
+                          log_tail=f"{type(exc).__name__}: {exc}")
             write_json(run_dir / "failed.json", record, sort_keys=True)
             return record
         finally:
@@ -115,7 +160,9 @@ def run_point(deck: str, preset: str, point: dict, run_dir: str, analyses: list[
 
 def _analyse_into(run_dir: Path, analyses: list[AnalysisSpec], record: dict) -> dict:
     """Stage two on a run that ran: products.json, or failed.json (stage 'analyse')."""
-    wall = json.loads((run_dir / "run.json").read_text()).get("wall_s")
+    ran = json.loads((run_dir / "run.json").read_text())
+    wall = ran.get("wall_s")
+    record["segments"] = len(ran.get("segments") or [None])
     try:
         record.update(analyse_run(run_dir, analyses))
     except Exception as exc:    # any failure, the analyses' own bugs too, is recorded, not lost
@@ -198,10 +245,11 @@ def write_index(spec: Spec, out: Path) -> list[dict]:
             rows.append({"key": spec.key(point), "variables": point, "status": "missing"})
     variables = sorted({k for r in rows for k in r["variables"]})
     scalars = [c for a in spec.analyses for c in a.columns]
-    header = ["key"] + variables + scalars + ["wall_s", "status"]
+    header = ["key"] + variables + scalars + ["wall_s", "segments", "status"]
     write_csv(out / "index.csv", header,
               [[r["key"]] + [r["variables"].get(v, "") for v in variables]
-               + [r.get(s, "") for s in scalars] + [r.get("wall_s", ""), r["status"]] for r in rows])
+               + [r.get(s, "") for s in scalars] + [r.get("wall_s", ""), r.get("segments", ""), r["status"]]
+               for r in rows])
     return rows
 
 
@@ -243,19 +291,21 @@ def make_plots(spec: Spec, rows: list[dict], out: Path) -> list[Path]:
 
 
 def run_sweep(spec: Spec, out: Path, jobs: int = 1, progress: bool = True,
-              again: bool = False) -> list[dict]:
+              again: bool = False, max_wall_s: float | None = None, task: tuple[int, int] = (0, 1)) -> list[dict]:
     from tqdm import tqdm
 
     out.mkdir(parents=True, exist_ok=True)
     if again:
         reanalyse(spec, out)
     deck = str(spec.deck.relative_to(PROJECT_ROOT))
-    todo = [p for p in spec.points if not (out / "runs" / spec.key(p) / "products.json").exists()]
+    deadline = time.time() + max_wall_s if max_wall_s else None
+    todo = [p for k, p in enumerate(spec.points) if k % task[1] == task[0]
+            and not (out / "runs" / spec.key(p) / "products.json").exists()]
     if todo:
         root = str(snapshot_decks(out))
         with _executor(jobs) as pool:
             futures = [pool.submit(run_point, deck, spec.preset, p, str(out / "runs" / spec.key(p)),
-                                   spec.analyses, spec.key(p), root, spec.nprocs) for p in todo]
+                                   spec.analyses, spec.key(p), root, spec.nprocs, deadline) for p in todo]
             with _workers_end_with_the_sweep(pool, futures):
                 for _ in tqdm(as_completed(futures), total=len(futures), desc=spec.name,
                               disable=not (progress and sys.stderr.isatty())):
@@ -276,15 +326,29 @@ def main(argv=None) -> int:
     parser.add_argument("--out", type=Path, default=None, help="default out/sweeps/<spec name>")
     parser.add_argument("--reanalyse", action="store_true",
                         help="run the analyses again on the finished runs (the deck is not run again)")
+    parser.add_argument("--max-wall-s", type=float, default=None,
+                        help="stop each deck run at a checkpoint before this many seconds from the sweep's start; "
+                             "the next sweep resumes them")
+    parser.add_argument("--task", default="0/1", metavar="I/N",
+                        help="run only the points at places I, I+N, I+2N... of the spec (a job array's task I of N)")
     args = parser.parse_args(argv)
+    try:
+        task = tuple(int(v) for v in args.task.split("/"))
+        if len(task) != 2 or not 0 <= task[0] < task[1]:
+            raise ValueError
+    except ValueError:
+        parser.error(f"--task must be I/N with 0 <= I < N, got {args.task!r}")
+    if args.max_wall_s is not None and args.max_wall_s <= 0:
+        parser.error(f"--max-wall-s must be > 0, got {args.max_wall_s:g}")
     try:
         spec = load_spec(args.spec)
     except SpecError as exc:
         print(f"workflows.sweeps.runner: {exc}", file=sys.stderr)
         return 2
     out = args.out or PROJECT_ROOT / "out" / "sweeps" / spec.name
-    rows = run_sweep(spec, out, args.jobs, again=args.reanalyse)
-    counts = {s: sum(r["status"] == s for r in rows) for s in ("ok", "failed", "missing")}
+    rows = run_sweep(spec, out, args.jobs, again=args.reanalyse, max_wall_s=args.max_wall_s, task=task)
+    mine = [r for k, r in enumerate(rows) if k % task[1] == task[0]]    # (rows follow the spec's points)
+    counts = {s: sum(r["status"] == s for r in mine) for s in ("ok", "failed", "missing")}
     print(f"{spec.name}: {counts['ok']} ok, {counts['failed']} failed, {counts['missing']} missing; "
           f"index {out / 'index.csv'}")
     return 0 if counts["failed"] == counts["missing"] == 0 else 1
