@@ -37,3 +37,21 @@ def test_the_scorecard_calls_a_product_with_changed_inputs_stale(tmp_path):
     row = evaluate(claim, tmp_path)
     assert row["verdict"] == v.STALE and row["notes"]["changed inputs"] == ["postprocess/runout.py"]
     assert row["measured"] == 0.36
+
+
+def test_a_change_proved_equivalent_is_not_stale_and_one_after_it_is(monkeypatch):
+    import workflows.sweeps.provenance as provenance
+
+    now = input_blobs()
+    path = "decks/chute.in"
+    # the product read blob "a"; a fingerprint proved a -> b -> (today's) equal in outputs
+    monkeypatch.setattr(provenance, "_equivalences", lambda: [
+        {"path": path, "before": "a" * 40, "after": "b" * 40},
+        {"path": path, "before": "b" * 40, "after": now[path]}])
+    assert changed_inputs({"inputs": {path: "a" * 40}}) == []
+    # a blob the chain does not reach from is a change
+    assert changed_inputs({"inputs": {path: "c" * 40}}) == [path]
+    # an equivalence of another file proves nothing about this one
+    monkeypatch.setattr(provenance, "_equivalences", lambda: [
+        {"path": "decks/psm.in", "before": "a" * 40, "after": now[path]}])
+    assert changed_inputs({"inputs": {path: "a" * 40}}) == [path]

@@ -65,6 +65,26 @@ def record() -> dict:
             "inputs": inputs}
 
 
+def _same_outputs(path: str, then: str, now: str | None) -> bool:
+    """Whether a file's content then and now are equal, or joined by changes a deck fingerprint proved
+    to leave every output the same (results/equivalent_inputs.json, workflows.checks.deck_fingerprint)."""
+    if now is None:
+        return False
+    steps = {(e["before"], e["after"]) for e in _equivalences() if e["path"] == path}
+    seen, blob = set(), then
+    while blob != now and blob not in seen:
+        seen.add(blob)
+        blob = next((b for a, b in steps if a == blob), blob)
+    return blob == now
+
+
+def _equivalences() -> list[dict]:
+    import json
+
+    path = PROJECT_ROOT / "results" / "equivalent_inputs.json"
+    return json.loads(path.read_text()) if path.exists() else []
+
+
 def changed_inputs(recorded: dict, root: Path = PROJECT_ROOT) -> list[str] | None:
     """The input files whose content differs now from what the product's runs read (or that are
     gone): against the blobs recorded when the product was written, and between that commit and
@@ -73,7 +93,7 @@ def changed_inputs(recorded: dict, root: Path = PROJECT_ROOT) -> list[str] | Non
     if not recorded.get("inputs"):
         return None
     now = input_blobs(root)
-    changed = {path for path, blob in recorded["inputs"].items() if now.get(path) != blob}
+    changed = {path for path, blob in recorded["inputs"].items() if not _same_outputs(path, blob, now.get(path))}
     written = recorded.get("written_at_commit")
     for commit in recorded.get("commits", []):
         if written and commit != written and not written.startswith(commit):
