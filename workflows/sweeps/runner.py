@@ -208,9 +208,17 @@ def _workers_end_with_the_sweep(pool, futures):
     def stop(signum, frame):
         for future in futures:
             future.cancel()
-        for process in list((getattr(pool, "_processes", None) or {}).values()):    # (a ProcessPoolExecutor's)
+        workers = list((getattr(pool, "_processes", None) or {}).values())    # (a ProcessPoolExecutor's)
+        for process in workers:
             process.terminate()
-        raise SystemExit(128 + signum)
+        if not workers:
+            raise SystemExit(128 + signum)
+        # each worker ends its deck run first (_end_worker); then the sweep leaves at once: the pool's
+        # own shutdown can wait for ever on a worker terminated while it held the pool's call queue
+        for process in workers:
+            process.join(timeout=30)
+        sys.stdout.flush()
+        os._exit(128 + signum)
 
     previous = {sig: signal.signal(sig, stop) for sig in (signal.SIGTERM, signal.SIGINT)}
     try:
