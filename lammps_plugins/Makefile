@@ -67,6 +67,7 @@ $(BUILD)/wallreachplugin.so: $(WALL_REACH_SRC) helpers/wall_reach/*.h $(COMMON_H
 	$(CXX) $(CXXFLAGS) -O3 -shared -o $@.tmp $(WALL_REACH_SRC) && mv $@.tmp $@
 
 GRANULAR_OPT_SRC := opt/granular/pair_granular_opt.cpp opt/granular/pair_granular_opt_batch.cpp \
+                      opt/granular/pair_granular_opt_restart.cpp \
                       opt/granular/fix_wall_gran_opt.cpp opt/granular/fix_wall_gran_opt_atoms.cpp \
                       opt/granular/granular_opt_plugin.cpp $(COMMON_SRC)
 # The contact must round as pair granular's does: no -ffast-math, and no
