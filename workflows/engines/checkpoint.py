@@ -115,6 +115,13 @@ def drop_repeated_titles(path: Path) -> bool:
     return dropped
 
 
+def _tidied_outputs(out: Path) -> dict[str, int]:
+    """The outputs' sizes once the title blocks a resume repeated are gone (drop_repeated_titles)."""
+    for rel in _outputs(out):
+        drop_repeated_titles(out / rel)
+    return _outputs(out)
+
+
 def _physics(variables: dict[str, str]) -> dict[str, str]:
     return {k: v for k, v in variables.items() if k not in OPERATIONAL and not k.startswith("ckpt_")}
 
@@ -223,16 +230,11 @@ def open_run(out: Path, scene: str, resume: bool, every_text: str) -> str:
 
 def check_variables(out: Path) -> str:
     """Record the parameters set by this stage; refuse those that differ from an earlier segment's."""
-    from workflows.engines.runinfo import _LINE
+    from workflows.engines.runinfo import parse_variables
 
     listing = out / ".variables.stage.txt"
-    found = {}
-    for line in listing.read_text(errors="replace").splitlines():
-        m = _LINE.match(line.strip())
-        if m and m.group(2) == "index":
-            found[m.group(1)] = m.group(3).strip()
+    variables = _physics(parse_variables(listing.read_text(errors="replace"), style="index"))
     listing.unlink()
-    variables = _physics(found)
     index = load_index(out)
     recorded = index["variables"] or {}
     # (a parameter the earlier segments did not reach yet has not been used: it is recorded now)
@@ -253,10 +255,8 @@ def seal(out: Path, stage: int, step: int, end: int, done: int, wall_s: float) -
     seq = index["checkpoints"][-1]["seq"] + 1 if index["checkpoints"] else 1
     name = f"ckpt.{seq}.restart"
     os.replace(folder / "next.restart", folder / name)
-    for rel in _outputs(out):
-        drop_repeated_titles(out / rel)
     index["checkpoints"].append({"seq": seq, "file": name, "stage": stage, "step": step, "end": end, "done": done,
-                                 "outputs": _outputs(out), "sealed": time.time()})
+                                 "outputs": _tidied_outputs(out), "sealed": time.time()})
     for old in index["checkpoints"][:-KEEP]:
         (folder / old["file"]).unlink(missing_ok=True)
     index["checkpoints"] = index["checkpoints"][-KEEP:]
@@ -292,8 +292,7 @@ def finish(out: Path, last_step: int, wall_s: float) -> list[dict]:
     index = load_index(out)
     if index is None:
         return []
-    for rel in _outputs(out):
-        drop_repeated_titles(out / rel)
+    _tidied_outputs(out)
     index["segments"][-1].update(last_step=last_step, wall_s=round(wall_s, 3))
     index["finished"] = True
     _save_index(out, index)

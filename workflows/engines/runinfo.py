@@ -29,12 +29,12 @@ _LINE = re.compile(r"^Variable\[\s*\d+\]:\s*(\S+?),\s*style\s*=\s*(\S+?),\s*def\
 _INTERNAL = re.compile(r"^(run_t[01]|ga_python|guard_.*|ckpt_.*)$")
 
 
-def parse_variables(text: str) -> dict[str, str]:
-    """Map variable name to its definition, from ``info variables`` output."""
+def parse_variables(text: str, style: str | None = None) -> dict[str, str]:
+    """Map variable name to its definition, from ``info variables`` output (only ``style``'s, if given)."""
     found = {}
     for line in text.splitlines():
         m = _LINE.match(line.strip())
-        if m and not _INTERNAL.match(m.group(1)):
+        if m and not _INTERNAL.match(m.group(1)) and style in (None, m.group(2)):
             found[m.group(1)] = m.group(3).strip()
     return found
 
