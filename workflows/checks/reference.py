@@ -16,10 +16,11 @@ standard deviation. A change at round-off (an equivalent region, another
 summation order) sends a chaotic flow along a new path, another draw,
 which passes; a change of physics moves the distribution itself.
 
-``sensitivity`` runs the test seed once per change of the scene's
+``sensitivity`` runs every seed measured once per change of the scene's
 physics (each friction coefficient alone x 1.1, the stiffness x 0.5) and
-prints, per quantity, the shift from the reference in tolerance units: a
-change the reference catches has |shift| > 1 in at least one quantity. It
+prints, per quantity, the mean paired shift in tolerance units with its
+95 % interval, and how many of the changed draws the test flags: a change
+the reference catches has |shift| > 1 in at least one quantity. It
 writes results/reference_sensitivity/<scene>.md and assembles
 results/reference_sensitivity.md. tests/scenes/test_reference_values.py
 runs each deck at its test seed and compares. A commit that regenerates a
@@ -71,7 +72,22 @@ def chute_quantities(out: Path) -> dict:
     dam = Impact(normal=dam_normal(40.0)).run([read_force_file(out / "forces.txt")]).results
     runout = Runout(flow_axis="x", vertical_axis="z", density=3030.0).run(Trajectory([out / "dump.flow"])).results
     return {"peak_dam_force": dam["peak_normal"], "time_of_peak": dam["time_of_peak"],
-            "impulse": dam["impulse_normal"], "runout_front": runout["front"], "mu_global": runout["mu_global"]}
+            "impulse": dam["impulse_normal"], "runout_front": runout["front"], "mu_global": runout["mu_global"],
+            "ek_at_half_flow": kinetic_fraction_at(runout["series"], 0.5)}
+
+
+def kinetic_fraction_at(series: list[dict], fraction: float) -> float:
+    """E_k / E_p,initial at FRACTION of the flow's duration, interpolated between frames.
+
+    A mass average in the middle of the flow: it self-averages over the balls
+    as no peak force does, so a change of the contact law that moves the
+    flow's energy budget (the stiffness's restitution and contact time) shows
+    above the seeds' scatter; by time, not frame, so a changed time step
+    compares at the same instant.
+    """
+    times = np.array([row["time"] for row in series])
+    at = times[0] + fraction * (times[-1] - times[0])
+    return float(np.interp(at, times, [row["ek_over_ep_initial"] for row in series]))
 
 
 def channel_quantities(out: Path) -> dict:
@@ -98,8 +114,9 @@ def psm_quantities(out: Path) -> dict:
     peaks = {f"peak_{name}": b["peak_normal"] for name, b in summary["buildings"].items()}
     # (density: CS5's, psm.in's default set)
     runout = Runout(flow_axis="x", vertical_axis="z", density=2970.0).run(Trajectory([out / "dump.flow"])).results
+    # (E_k at a quarter of the flow: before the buildings stop the flow, the stiffness's mark on it is largest)
     return {**peaks, "lateral_spread": summary["lateral_spread"], "mu_global": runout["mu_global"],
-            "runout_front": runout["front"]}
+            "runout_front": runout["front"], "ek_at_quarter_flow": kinetic_fraction_at(runout["series"], 0.25)}
 
 
 def bidisperse_quantities(out: Path) -> dict:
@@ -181,26 +198,56 @@ def measure(scene: str, seed: int, out: Path, extra: dict | None = None) -> dict
     return {k: float(v) for k, v in quantities(out).items()}
 
 
-def sensitivity(scene: str) -> str:
-    """The shift of each quantity, in tolerance units, under each change of SENSITIVITY[scene]."""
+def sensitivity(scene: str, jobs: int = 2) -> str:
+    """What the reference catches: each change of SENSITIVITY[scene], run at every seed measured.
+
+    Each seed is run as it is and once per change, so each change has n paired
+    shifts (changed - unchanged, the same seed). A cell gives their mean in
+    tolerance units with its 95 % interval (Student's t over the n pairs), and
+    in how many of the n changed draws the one-draw test flags that quantity.
+    A change is felt when some quantity's interval excludes 0, and caught in
+    k of n draws when the test would flag k of them in some quantity. One draw
+    (the test seed alone) tells a caught change from chaos no better than the
+    test does; n pairs measure the effect.
+    """
+    from concurrent.futures import ThreadPoolExecutor
+
+    from scipy import stats
+
     reference = load(scene)
     changes, unfelt = SENSITIVITY[scene]
     names = list(reference["quantities"])
+    seeds = reference["seeds_measured"]
+    plan = [("none", {})] + list(changes)
+    with tempfile.TemporaryDirectory() as tmp, ThreadPoolExecutor(jobs) as pool:
+        futures = {(k, seed): pool.submit(measure, scene, seed, Path(tmp) / f"change{k}_seed{seed}", variables)
+                   for k, (_, variables) in enumerate(plan) for seed in seeds}
+        values = {key: future.result() for key, future in futures.items()}
+    t95 = float(stats.t.ppf(0.975, len(seeds) - 1))
     rows = []
-    with tempfile.TemporaryDirectory() as tmp:
-        base = measure(scene, reference["seed"], Path(tmp) / "base")
-        runs = [("none (the test seed)", base)]
-        for k, (what, variables) in enumerate(changes):
-            runs.append((what, measure(scene, reference["seed"], Path(tmp) / f"change{k}", variables)))
-    for what, measured in runs:
-        shifts = [(measured[n] - reference["quantities"][n]["reference"]) / reference["quantities"][n]["tolerance"]
-                  if reference["quantities"][n]["tolerance"] > 0 else math.inf for n in names]
-        caught = "yes" if any(abs(x) > 1 for x in shifts) else "no"
-        rows.append(f"| {what} | " + " | ".join(f"{x:+.2f}" for x in shifts) + f" | {caught} |")
-    lines = [f"## {scene}", "", f"`{reference['deck']}`, preset {reference['preset']}, test seed {reference['seed']} "
-             f"against the mean of seeds {reference['seeds_measured'][0]}-{reference['seeds_measured'][-1]}; "
-             "each cell is (value - reference) / tolerance, |x| > 1 is caught.", "",
-             "| change | " + " | ".join(names) + " | caught |", "|---" * (len(names) + 2) + "|", *rows]
+    for k, (what, _) in enumerate(plan[1:], start=1):
+        cells, felt, flagged = [], False, set()
+        for name in names:
+            q = reference["quantities"][name]
+            shifts = np.array([values[(k, seed)][name] - values[(0, seed)][name] for seed in seeds]) / q["tolerance"]
+            half = t95 * float(np.std(shifts, ddof=1)) / math.sqrt(len(seeds))
+            mean = float(np.mean(shifts))
+            felt |= abs(mean) > half
+            hits = [seed for seed in seeds if abs(values[(k, seed)][name] - q["reference"]) > q["tolerance"]]
+            flagged.update(hits)
+            cells.append(f"{mean:+.2f} [{mean - half:+.2f}, {mean + half:+.2f}] {len(hits)}/{len(seeds)}")
+        rows.append(f"| {what} | " + " | ".join(cells) + f" | {'yes' if felt else 'no'} | "
+                    f"{len(flagged)}/{len(seeds)} |")
+    unchanged = sum(any(abs(values[(0, seed)][n] - reference["quantities"][n]["reference"]) >
+                        reference["quantities"][n]["tolerance"] for n in names) for seed in seeds)
+    lines = [f"## {scene}", "", f"`{reference['deck']}`, preset {reference['preset']}, seeds "
+             f"{', '.join(map(str, seeds))}, each run unchanged and once per change. A cell: the mean shift "
+             "(changed - unchanged, same seed) in units of the quantity's tolerance, its 95 % interval, and in "
+             "how many draws the one-draw test flags the quantity. Felt: some interval excludes 0. Caught: draws "
+             "flagged in some quantity.", "",
+             "| change | " + " | ".join(names) + " | felt | caught |", "|---" * (len(names) + 3) + "|", *rows, "",
+             f"Unchanged, the test flags {unchanged} of the {len(seeds)} seeds measured (their own reference: "
+             "the 99 % bound expects about 1 % of quantities)."]
     for what, why in unfelt.items():
         lines += ["", f"Not felt: {what}: {why}."]
     return "\n".join(lines) + "\n"
@@ -213,8 +260,8 @@ def write_sensitivity(scene: str, text: str) -> Path:
     write_atomic(SENSITIVITY_DIR / f"{scene}.md", text.encode())
     parts = [p.read_text() for p in sorted(SENSITIVITY_DIR.glob("*.md"))]
     head = ("# What each scene reference catches\n\nWritten by `python -m workflows.checks.reference sensitivity "
-            "SCENE` (workflows/checks/reference.py): the test seed rerun once per change of physics, each "
-            "quantity's shift from the reference in units of its tolerance.\n\n")
+            "SCENE` (workflows/checks/reference.py): every seed measured, run unchanged and once per change of "
+            "physics; each quantity's paired shift in units of its tolerance.\n\n")
     path = SENSITIVITY_DIR.parent / "reference_sensitivity.md"
     write_atomic(path, (head + "\n".join(parts)).encode())
     return path
@@ -288,6 +335,7 @@ def main(argv=None) -> int:
     parser.add_argument("action", choices=["make", "check", "sensitivity"])
     parser.add_argument("scenes", nargs="+", choices=sorted(SCENES))
     parser.add_argument("--seeds", nargs="+", type=int, default=DEFAULT_SEEDS)
+    parser.add_argument("--jobs", type=int, default=2, help="runs at a time for sensitivity (default 2)")
     args = parser.parse_args(argv)
     if args.action == "make":
         if len(args.seeds) < MIN_SEEDS:
@@ -300,7 +348,7 @@ def main(argv=None) -> int:
             print(f"{scene}: {make(scene, args.seeds)}")
             continue
         if args.action == "sensitivity":
-            text = sensitivity(scene)
+            text = sensitivity(scene, args.jobs)
             print(text)
             print(f"written: {write_sensitivity(scene, text)}")
             continue
