@@ -220,26 +220,33 @@ def sensitivity(scene: str, jobs: int = 2) -> str:
     seeds = reference["seeds_measured"]
     plan = [("none", {})] + list(changes)
     with tempfile.TemporaryDirectory() as tmp, ThreadPoolExecutor(jobs) as pool:
-        futures = {(k, seed): pool.submit(measure, scene, seed, Path(tmp) / f"change{k}_seed{seed}", variables)
+        futures = {(k, seed): pool.submit(_measure_or_why, scene, seed, Path(tmp) / f"change{k}_seed{seed}",
+                                          variables)
                    for k, (_, variables) in enumerate(plan) for seed in seeds}
         values = {key: future.result() for key, future in futures.items()}
-    t95 = float(stats.t.ppf(0.975, len(seeds) - 1))
+    failed = {key: why for key, why in values.items() if isinstance(why, str)}
     rows = []
     for k, (what, _) in enumerate(plan[1:], start=1):
+        paired = [seed for seed in seeds if (k, seed) not in failed and (0, seed) not in failed]
+        if len(paired) < 3:
+            rows.append(f"| {what} | " + " | ".join("-" for _ in names) + " | runs failed | - |")
+            continue
+        t95 = float(stats.t.ppf(0.975, len(paired) - 1))
         cells, felt, flagged = [], False, set()
         for name in names:
             q = reference["quantities"][name]
-            shifts = np.array([values[(k, seed)][name] - values[(0, seed)][name] for seed in seeds]) / q["tolerance"]
-            half = t95 * float(np.std(shifts, ddof=1)) / math.sqrt(len(seeds))
+            shifts = np.array([values[(k, seed)][name] - values[(0, seed)][name] for seed in paired]) / q["tolerance"]
+            half = t95 * float(np.std(shifts, ddof=1)) / math.sqrt(len(paired))
             mean = float(np.mean(shifts))
             felt |= abs(mean) > half
-            hits = [seed for seed in seeds if abs(values[(k, seed)][name] - q["reference"]) > q["tolerance"]]
+            hits = [seed for seed in paired if abs(values[(k, seed)][name] - q["reference"]) > q["tolerance"]]
             flagged.update(hits)
-            cells.append(f"{mean:+.2f} [{mean - half:+.2f}, {mean + half:+.2f}] {len(hits)}/{len(seeds)}")
+            cells.append(f"{mean:+.2f} [{mean - half:+.2f}, {mean + half:+.2f}] {len(hits)}/{len(paired)}")
         rows.append(f"| {what} | " + " | ".join(cells) + f" | {'yes' if felt else 'no'} | "
-                    f"{len(flagged)}/{len(seeds)} |")
+                    f"{len(flagged)}/{len(paired)} |")
     unchanged = sum(any(abs(values[(0, seed)][n] - reference["quantities"][n]["reference"]) >
-                        reference["quantities"][n]["tolerance"] for n in names) for seed in seeds)
+                        reference["quantities"][n]["tolerance"] for n in names)
+                    for seed in seeds if (0, seed) not in failed)
     lines = [f"## {scene}", "", f"`{reference['deck']}`, preset {reference['preset']}, seeds "
              f"{', '.join(map(str, seeds))}, each run unchanged and once per change. A cell: the mean shift "
              "(changed - unchanged, same seed) in units of the quantity's tolerance, its 95 % interval, and in "
@@ -248,9 +255,28 @@ def sensitivity(scene: str, jobs: int = 2) -> str:
              "| change | " + " | ".join(names) + " | felt | caught |", "|---" * (len(names) + 3) + "|", *rows, "",
              f"Unchanged, the test flags {unchanged} of the {len(seeds)} seeds measured (their own reference: "
              "the 99 % bound expects about 1 % of quantities)."]
+    for (k, seed), why in sorted(failed.items()):
+        lines += ["", f"Failed, left out of the pairs: {plan[k][0]}, seed {seed}: {why}"]
     for what, why in unfelt.items():
         lines += ["", f"Not felt: {what}: {why}."]
+    from workflows.sweeps.provenance import record
+
+    made = record()
+    lines += ["", f"Made by `python -m workflows.checks.reference sensitivity {scene}` at commit "
+              f"{made['written_at_commit']} (inputs {'dirty' if made['tree_dirty'] else 'clean'}), "
+              f"{made['written'][:10]}, on {made['machine']['cpu']} ({made['machine']['cores']} cores)."]
     return "\n".join(lines) + "\n"
+
+
+def _measure_or_why(scene: str, seed: int, out: Path, variables: dict):
+    """The run's quantities, or the deck's last ERROR line when it stopped (a ball that left the box)."""
+    from workflows.engines.deck_runner import DeckError
+
+    try:
+        return measure(scene, seed, out, variables)
+    except DeckError as error:
+        errors = [line.strip() for line in str(error).splitlines() if line.startswith("ERROR")]
+        return errors[-1] if errors else str(error).splitlines()[0]
 
 
 def write_sensitivity(scene: str, text: str) -> Path:
