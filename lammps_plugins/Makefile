@@ -12,7 +12,7 @@ CXXFLAGS := -std=c++17 -O2 -fPIC -DLAMMPS_SMALLBIG -Wall -Wextra -Wno-unused-par
 
 PLUGINS := $(BUILD)/rotationretardplugin.so $(BUILD)/rotnepragerplugin.so $(BUILD)/waltonbraunplugin.so \
            $(BUILD)/regionsplugin.so $(BUILD)/wallforceplugin.so $(BUILD)/granularoptplugin.so \
-           $(BUILD)/wallreachplugin.so
+           $(BUILD)/wallreachplugin.so $(BUILD)/polygonplugin.so
 
 all: $(PLUGINS) prune
 
@@ -50,6 +50,11 @@ WALTON_BRAUN_SRC := physics/walton_braun/pair_gran_walton_braun.cpp physics/walt
                     physics/walton_braun/walton_braun_plugin.cpp $(COMMON_SRC)
 $(BUILD)/waltonbraunplugin.so: $(WALTON_BRAUN_SRC) physics/walton_braun/*.h $(COMMON_H) $(BUILD)/lammps_version.h
 	$(CXX) $(CXXFLAGS) -O3 -shared -o $@.tmp $(WALTON_BRAUN_SRC) && mv $@.tmp $@
+
+POLYGON_SRC := physics/polygon/pair_polygon_area.cpp physics/polygon/fix_polygon_shape.cpp \
+               physics/polygon/fix_nve_polygon.cpp physics/polygon/polygon_plugin.cpp $(COMMON_SRC)
+$(BUILD)/polygonplugin.so: $(POLYGON_SRC) physics/polygon/*.h $(COMMON_H) $(BUILD)/lammps_version.h
+	$(CXX) $(CXXFLAGS) -O3 -shared -o $@.tmp $(POLYGON_SRC) && mv $@.tmp $@
 
 REGIONS_SRC := geometry/regions/region_chute_bed.cpp geometry/regions/region_block_rotated.cpp geometry/regions/regions_plugin.cpp
 # (-fno-semantic-interposition: the regions' helpers are called for every ball

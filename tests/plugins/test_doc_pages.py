@@ -29,7 +29,8 @@ def test_every_plugin_style_has_a_page():
     assert [p.stem for p in PAGES] == ["compute_wall_gran_force", "fix_rotation_retard",
                                                          "fix_rotne_prager", "fix_wall_gran_opt", "fix_wall_reach",
                                                          "pair_gran_walton_braun",
-                                                         "pair_granular_opt", "region_block_rotated",
+                                                         "pair_granular_opt", "pair_polygon_area",
+                                                         "region_block_rotated",
                                                          "region_chute_bed"]
 
 

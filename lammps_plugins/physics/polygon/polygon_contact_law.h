@@ -54,7 +54,7 @@ struct Body {
   double omega;       // spin about z
 };
 
-struct Force {
+struct ContactForce {
   bool touching = false;
   Vec2 force{0.0, 0.0};    // on particle 2, at `point`
   Vec2 point{0.0, 0.0};    // P, the overlap's centroid
@@ -92,10 +92,10 @@ inline Vec2 contact_normal(const Overlap &o, Vec2 c1, Vec2 c2)
 // The force between part p1 (of particle b1) and part p2 (of b2), with the
 // tangential slip xi (the contact's history, 0 when it begins) advanced by dt.
 // m_reduced = m1 m2 / (m1 + m2) of the particles.
-inline Force contact(const Params &prm, const Polygon &p1, const Polygon &p2, const Body &b1, const Body &b2,
+inline ContactForce contact(const Params &prm, const Polygon &p1, const Polygon &p2, const Body &b1, const Body &b2,
                      double m_reduced, double dt, double &xi)
 {
-  Force f;
+  ContactForce f;
   const Overlap o = overlap(p1, p2);
   if (o.n == 0 || o.area <= 0.0) {
     xi = 0.0;

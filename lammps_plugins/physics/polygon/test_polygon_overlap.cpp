@@ -275,7 +275,7 @@ int main()
     const Polygon p1 = box(-0.5, -0.5, 0.5, 0.5), p2 = box(-0.5, 0.5 - h, 0.5, 1.5 - h);
     const Body b1{{0, 0}, {0, 0}, 0}, b2{{0, 1 - h}, {0, 0}, 0};
     double xi = 0.0;
-    const Force f = contact(prm, p1, p2, b1, b2, 0.5, 1e-5, xi);
+    const ContactForce f = contact(prm, p1, p2, b1, b2, 0.5, 1e-5, xi);
     const double r1 = 0.5 - h / 2, r2 = 0.5 - h / 2, l = 4 * r1 * r2 / (r1 + r2);
     check(f.touching && close(f.f_normal, 1e9 * h / l, 1e-9) && close(f.force.y, 1e9 * h / l, 1e-9) &&
               std::fabs(f.force.x) < 1e-6,
@@ -303,7 +303,7 @@ int main()
       const Overlap now = overlap(placed(s1, b1, 0), placed(s2, b2, 0));
       if (now.area < 1e-3 || now.crossings != 2) continue;
       double xi = 0.0;
-      const Force f = contact(prm, placed(s1, b1, 0), placed(s2, b2, 0), b1, b2, 0.5, 1e-5, xi);
+      const ContactForce f = contact(prm, placed(s1, b1, 0), placed(s2, b2, 0), b1, b2, 0.5, 1e-5, xi);
       const double h = 1e-6;
       const double fd = (overlap(placed(s1, b1, h), placed(s2, b2, h)).area -
                          overlap(placed(s1, b1, -h), placed(s2, b2, -h)).area) / (2 * h);
@@ -322,11 +322,11 @@ int main()
     double xi = 0.0;
     const double l = 4 * (0.5 - h / 2) * (0.5 - h / 2) / (1.0 - h);
     const Body slow{{0, 1 - h}, {0, 1e-3}, 0}, fast{{0, 1 - h}, {0, 1e3}, 0};
-    const Force fs = contact(damped, p1, p2, b1, slow, 2.0, 1e-5, xi);
+    const ContactForce fs = contact(damped, p1, p2, b1, slow, 2.0, 1e-5, xi);
     check(close(fs.f_normal, (1e9 * h - std::sqrt(2.0 * 1e9) * 1e-3 * 1.0) / l, 1e-9),
           "eq. 2: F = (Y A + gamma sqrt(m Y) dA/dt) / l while separating slowly");
     xi = 0.0;
-    const Force ff = contact(damped, p1, p2, b1, fast, 2.0, 1e-5, xi);
+    const ContactForce ff = contact(damped, p1, p2, b1, fast, 2.0, 1e-5, xi);
     check(ff.touching && ff.f_normal == 0.0 && ff.force.y == 0.0, "the normal force is never attractive");
   }
   {
@@ -335,14 +335,14 @@ int main()
     const Polygon p1 = box(-0.5, -0.5, 0.5, 0.5), p2 = box(-0.5, 0.5 - h, 0.5, 1.5 - h);
     const Body b1{{0, 0}, {0, 0}, 0}, b2{{0, 1 - h}, {1.0, 0}, 0};
     double xi = 0.0;
-    Force f;
+    ContactForce f;
     for (int step = 0; step < 1000; step++) f = contact(prm, p1, p2, b1, b2, 0.5, 1e-5, xi);
     check(close(std::fabs(f.f_tangential), 0.5 * f.f_normal, 1e-12) && f.force.x < 0.0,
           "Coulomb: sliding 2 to +x, friction on 2 is mu F_n towards -x");
     const double kt = (1.0 / 3.0) * 1e9 * f.chord / f.length;
     check(close(-kt * xi, f.f_tangential, 1e-12), "Coulomb: the slip is held at the cap");
     double xi1 = 0.0;
-    const Force one = contact(prm, p1, p2, b1, b2, 0.5, 1e-9, xi1);
+    const ContactForce one = contact(prm, p1, p2, b1, b2, 0.5, 1e-9, xi1);
     check(xi1 == -1e-9 && close(one.f_tangential, -kt * xi1, 1e-9), "below the cap, F_t = -k_t xi with k_t = kt_ratio Y |S1 S2| / l");
   }
   {
@@ -363,7 +363,7 @@ int main()
         const Polygon lower = box(-0.5, -y - 0.5, 0.5, -y + 0.5), upper = box(-0.5, y - 0.5, 0.5, y + 0.5);
         const Body b1{{0, -y}, {0, -v}, 0}, b2{{0, y}, {0, v}, 0};
         double xi = 0.0;
-        const Force f = contact(p, lower, upper, b1, b2, 0.5, dt, xi);
+        const ContactForce f = contact(p, lower, upper, b1, b2, 0.5, dt, xi);
         const double a_new = f.force.y;    // mass 1
         v += 0.5 * (a + a_new) * dt;
         a = a_new;
