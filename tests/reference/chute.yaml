@@ -16,9 +16,9 @@ seeds_measured:
 - 19
 lammps_version: 2025.7.22.4.0
 plugin_version: 0.1.0
-git_revision: 6a6677a5f204
+git_revision: ca6f06151137
 tree_dirty: false
-made: '2026-12-19'
+made: '2026-12-24'
 reference_rule: the mean over the seeds measured
 tolerance_rule: 'the two-sided 99 % prediction bound on one draw: t(n - 1) s sqrt(1
   + 1/n) over the n seeds measured (the test seed not among them)'
@@ -76,15 +76,28 @@ quantities:
     - 1.6055637
     - 1.6064809
   mu_global:
-    reference: 0.8318800753469948
-    tolerance: 0.0037906947015887097
-    scatter: 0.001021265408307823
+    reference: 0.8318800753469947
+    tolerance: 0.003790694701588663
+    scatter: 0.0010212654083078105
     values:
     - 0.8316155278004485
     - 0.8305511664922642
-    - 0.8322807912565237
+    - 0.8322807912565234
     - 0.8317602709510088
     - 0.8322252485218685
     - 0.8331833019429503
     - 0.8330190578918507
     - 0.8304052379190434
+  ek_at_half_flow:
+    reference: 0.11209348287758257
+    tolerance: 0.0011205244697070872
+    scatter: 0.0003018847388566291
+    values:
+    - 0.11232511350474068
+    - 0.1121225966941187
+    - 0.1122286100190109
+    - 0.11200302739260563
+    - 0.11213535576241691
+    - 0.11246071455775057
+    - 0.11202355208765316
+    - 0.11144889300236402

@@ -15,9 +15,9 @@ seeds_measured:
 - 19
 lammps_version: 2025.7.22.4.0
 plugin_version: 0.1.0
-git_revision: 3cf7093067be
-tree_dirty: true
-made: '2026-12-19'
+git_revision: ca6f06151137
+tree_dirty: false
+made: '2026-12-24'
 reference_rule: the mean over the seeds measured
 tolerance_rule: 'the two-sided 99 % prediction bound on one draw: t(n - 1) s sqrt(1
   + 1/n) over the n seeds measured (the test seed not among them)'
@@ -76,12 +76,12 @@ quantities:
     - 1.0122387
   mu_global:
     reference: 0.9298199618513302
-    tolerance: 0.019870554306952976
-    scatter: 0.005353401250986554
+    tolerance: 0.019870554306952965
+    scatter: 0.005353401250986551
     values:
     - 0.9252895793753023
     - 0.9282993476584722
-    - 0.9292688961718083
+    - 0.9292688961718085
     - 0.9322899278437349
     - 0.9394046603517812
     - 0.9302415091725564
@@ -100,3 +100,16 @@ quantities:
     - 1.9454387999999998
     - 1.9170308999999999
     - 1.9412239
+  ek_at_quarter_flow:
+    reference: 0.09401284873901006
+    tolerance: 0.0010990430379441659
+    scatter: 0.00029609734501264535
+    values:
+    - 0.09395106270654954
+    - 0.0941862990567516
+    - 0.09407785732364812
+    - 0.09397503445988065
+    - 0.09374691738786056
+    - 0.09432506483423703
+    - 0.0934793578607882
+    - 0.0943611962823648
