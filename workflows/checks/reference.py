@@ -171,22 +171,27 @@ SCENES = {
 
 # scene -> the changes of physics the reference must see: (what, the variables that make it), and the
 # coefficients it cannot feel, with the reason. Each friction coefficient changes alone.
+# The "x 0.5" rows are diagnostics, not changes the reference must catch: they place the 10 % change on
+# the friction curve. A reference that catches x 0.5 but does not feel x 1.1 can see friction; it is the
+# flow that hardly depends on the particles' friction near the decks' mu_p (0.5-0.84).
+_HALF_BB = ("diagnostic: ball-ball friction x 0.5", {"mu_bb_factor": 0.5})
 _STUDY_001 = [("ball-ball friction x 1.1", {"mu_bb_factor": 1.1}), ("ball-wall friction x 1.1", {"mu_bw_factor": 1.1}),
-              ("side-wall friction x 1.1", {"mu_side": 0.11}), ("stiffness x 0.5", {"kn_factor": 0.5})]
+              ("side-wall friction x 1.1", {"mu_side": 0.11}), ("stiffness x 0.5", {"kn_factor": 0.5}), _HALF_BB]
 SENSITIVITY = {
     "chute": (_STUDY_001, {}),
     "psm": (_STUDY_001, {}),
     "channel": ([("ball-ball friction x 1.1", {"mu_bb_factor": 1.1}), ("side-wall friction x 1.1", {"mu_side": 0.11}),
-                 ("stiffness x 0.5", {"kn_factor": 5e-4})],
+                 ("stiffness x 0.5", {"kn_factor": 5e-4}), _HALF_BB],
                 {"ball-wall friction": "CS4's is infinite (Table 1: no ball-wall sliding; 1e6 in the deck), "
                                        "so x 1.1 changes nothing"}),
     "bidisperse": ([("friction x 1.1 (discs and walls: one coefficient, Table 1)", {"mu": 0.55}),
-                    ("stiffness x 0.5", {"kL": 0.05})], {}),
+                    ("stiffness x 0.5", {"kL": 0.05}), ("diagnostic: friction x 0.5", {"mu": 0.25})], {}),
     "bidisperse_small": ([("friction x 1.1 (discs and walls: one coefficient, Table 1)", {"mu": 0.55}),
-                          ("stiffness x 0.5", {"kL": 0.05})], {}),
-    "heap": ([("friction x 1.1 (discs and walls)", {"mu": 0.77}), ("stiffness x 0.5", {"kn": 5e3})], {}),
+                          ("stiffness x 0.5", {"kL": 0.05}), ("diagnostic: friction x 0.5", {"mu": 0.25})], {}),
+    "heap": ([("friction x 1.1 (discs and walls)", {"mu": 0.77}), ("stiffness x 0.5", {"kn": 5e3}),
+              ("diagnostic: friction x 0.5", {"mu": 0.35})], {}),
     "drum": ([("friction x 1.1 (particles and drum: one coefficient, Table 1)", {"mu": 0.55}),
-              ("stiffness x 0.5", {"k_scale": 0.005})], {}),
+              ("stiffness x 0.5", {"k_scale": 0.005}), ("diagnostic: friction x 0.5", {"mu": 0.25})], {}),
 }
 
 
