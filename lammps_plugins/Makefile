@@ -52,7 +52,8 @@ $(BUILD)/waltonbraunplugin.so: $(WALTON_BRAUN_SRC) physics/walton_braun/*.h $(CO
 	$(CXX) $(CXXFLAGS) -O3 -shared -o $@.tmp $(WALTON_BRAUN_SRC) && mv $@.tmp $@
 
 POLYGON_SRC := physics/polygon/pair_polygon_area.cpp physics/polygon/fix_polygon_shape.cpp \
-               physics/polygon/fix_nve_polygon.cpp physics/polygon/polygon_plugin.cpp $(COMMON_SRC)
+               physics/polygon/fix_nve_polygon.cpp physics/polygon/fix_polygon_orbit.cpp \
+               physics/polygon/polygon_plugin.cpp $(COMMON_SRC)
 $(BUILD)/polygonplugin.so: $(POLYGON_SRC) physics/polygon/*.h $(COMMON_H) $(BUILD)/lammps_version.h
 	$(CXX) $(CXXFLAGS) -O3 -shared -o $@.tmp $(POLYGON_SRC) && mv $@.tmp $@
 

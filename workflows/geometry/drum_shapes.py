@@ -139,8 +139,9 @@ def irregular_convex(rng: np.random.Generator, opts: ShapeOptions) -> np.ndarray
     return centred(corners @ rot.T)
 
 
-def _attach(cluster: Polygon, monomer: np.ndarray, rng: np.random.Generator) -> Polygon | None:
-    """Lay one edge of ``monomer`` against a random edge of ``cluster``; None if they overlap."""
+def _attach(cluster: Polygon, monomer: np.ndarray, rng: np.random.Generator) -> tuple[Polygon, np.ndarray] | None:
+    """Lay one edge of ``monomer`` against a random edge of ``cluster``: the union and the monomer as
+    placed; None if they overlap."""
     ring = _as_array(cluster)
     i = int(rng.integers(len(ring)))
     a, b = ring[i], ring[(i + 1) % len(ring)]
@@ -159,31 +160,39 @@ def _attach(cluster: Polygon, monomer: np.ndarray, rng: np.random.Generator) -> 
     joined = joined.simplify(1e-9 * math.sqrt(cluster.area))
     if joined.geom_type != "Polygon" or len(joined.interiors):
         return None
-    return joined
+    return joined, placed
 
 
 def nonconvex_cluster(rng: np.random.Generator, opts: ShapeOptions) -> np.ndarray:
-    """A rigid cluster of 2 or 3 convex monomers joined along edges, circumradius R_mean."""
+    """A rigid cluster of 2 or 3 convex monomers joined along edges, circumradius R_mean: its outline."""
+    return nonconvex_cluster_parts(rng, opts)[0]
+
+
+def nonconvex_cluster_parts(rng: np.random.Generator, opts: ShapeOptions) -> tuple[np.ndarray, list[np.ndarray]]:
+    """The cluster's outline and its convex monomers, in the outline's frame (the polygon model's parts)."""
     count = 3 if rng.uniform() < opts.triple_share else 2
     for _ in range(1000):
-        cluster = Polygon(irregular_convex(rng, opts))
+        first = irregular_convex(rng, opts)
+        cluster, pieces = Polygon(first), [first]
         for _ in range(count - 1):
             for _ in range(100):
                 grown = _attach(cluster, irregular_convex(rng, opts), rng)
                 if grown is not None:
-                    cluster = grown
+                    cluster = grown[0]
+                    pieces.append(grown[1])
                     break
             else:
                 break
         else:
-            corners = centred(_as_array(cluster))
+            _, centre, _ = polygon_moments(_as_array(cluster))
+            corners = _as_array(cluster) - centre
             angles = internal_angles(corners)
-            inside = cluster.exterior.distance(Point(*polygon_moments(_as_array(cluster))[1]))
+            inside = cluster.exterior.distance(Point(*centre))
             if (math.pi + 1e-6 < angles.max() < 2.0 * math.pi - math.radians(opts.min_angle)
-                    and cluster.contains(Point(*polygon_moments(_as_array(cluster))[1]))
+                    and cluster.contains(Point(*centre))
                     and inside > 0.1 * math.sqrt(cluster.area)):
-                circumradius = np.hypot(corners[:, 0], corners[:, 1]).max()
-                return corners * (opts.mean_radius / circumradius)
+                scale = opts.mean_radius / np.hypot(corners[:, 0], corners[:, 1]).max()
+                return corners * scale, [(piece - centre) * scale for piece in pieces]
     raise RuntimeError("could not build a non-convex cluster in 1000 tries")
 
 
@@ -194,6 +203,13 @@ class ParticleSets:
     nonconvex: list[np.ndarray]      # the mixture: convex particles, then the clusters
     round: list[np.ndarray]
     is_cluster: np.ndarray           # True for the particles that are clusters in the mixture
+    nonconvex_parts: list[list[np.ndarray]]    # the mixture's convex parts: one, or a cluster's monomers
+
+    def parts(self, shapes: str) -> list[list[np.ndarray]]:
+        """Each particle as its convex parts (the polygon model): a cluster's monomers, else the polygon."""
+        if shapes == "nonconvex":
+            return self.nonconvex_parts
+        return [[p] for p in self.polygons(shapes)]
 
     def polygons(self, shapes: str) -> list[np.ndarray]:
         if shapes not in SHAPE_SETS:
@@ -214,14 +230,17 @@ def particle_sets(seed: int, convex_count: int = CONVEX_COUNT, nonconvex_count: 
         raise ValueError(f"the non-convex area share must be in (0, 1), got {nonconvex_share}")
     rng = np.random.default_rng(seed)
     monomers = [irregular_convex(rng, opts) for _ in range(convex_count)]
-    clusters = [nonconvex_cluster(rng, opts) for _ in range(nonconvex_count)]
+    built = [nonconvex_cluster_parts(rng, opts) for _ in range(nonconvex_count)]
+    clusters, cluster_parts = [b[0] for b in built], [b[1] for b in built]
     if monomers and clusters:
         a_convex = sum(polygon_area(p) for p in monomers)
         a_cluster = sum(polygon_area(p) for p in clusters)
         factor = math.sqrt(nonconvex_share / (1.0 - nonconvex_share) * a_convex / a_cluster)
         clusters = [c * factor for c in clusters]
+        cluster_parts = [[q * factor for q in parts] for parts in cluster_parts]
     mixture = monomers + clusters
     hulls = monomers + [scaled_to_area(convex_hull(c), polygon_area(c)) for c in clusters]
     rounds = [regular_polygon(opts.round_sides, polygon_area(p)) for p in mixture]
     flags = np.array([False] * len(monomers) + [True] * len(clusters))
-    return ParticleSets(convex=hulls, nonconvex=mixture, round=rounds, is_cluster=flags)
+    return ParticleSets(convex=hulls, nonconvex=mixture, round=rounds, is_cluster=flags,
+                        nonconvex_parts=[[m] for m in monomers] + cluster_parts)

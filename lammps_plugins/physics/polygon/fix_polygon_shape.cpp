@@ -24,6 +24,7 @@ static StoreLayout shape_layout()
   StoreLayout layout;
   layout.width = FixPolygonShape::WIDTH;
   layout.restart_columns = StoreLayout::all_columns(layout.width);
+  layout.expose = true;    // f_ID[1] theta, f_ID[2] the moment of inertia, for outputs
   return layout;
 }
 
@@ -129,7 +130,12 @@ void FixPolygonShape::assign(const std::string &text)
         polar += t * (a.x * a.x + a.x * b.x + b.x * b.x + a.y * a.y + a.y * b.y + b.y * b.y) / 12.0;
       }
     }
-    if (w != words.size()) error->all(FLERR, "{}: {} words after the last corner", where, words.size() - w);
+    if (w + 2 == words.size() && words[w] == "theta") {
+      row[THETA] = PluginArgs::number(error, where + ": theta", words[w + 1].c_str());
+      w += 2;
+    }
+    if (w != words.size())
+      error->all(FLERR, "{}: {} words after the last corner (only 'theta T' may follow)", where, words.size() - w);
     if (std::hypot(mx, my) / area > 1e-9 * size)
       error->all(FLERR, "{}: the parts' centroid is at ({:.6g}, {:.6g}), not at 0: give the corners "
                         "relative to the particle's centre of mass", where, mx / area, my / area);

@@ -10,16 +10,17 @@
  * theta = 0). A particle is rigid, so a cluster needs no fix rigid: its
  * parts turn with the one angle of its atom.
  *
- * The row travels with the atom (exchanges, sorting, restart files) and to
+ * The row is the fix's per-atom output (f_ID[1] theta, f_ID[2] inertia,
+ * ...), and travels with the atom (exchanges, sorting, restart files) and to
  * the ghost atoms when borders are built; theta alone is sent to the ghosts
  * on every step (forward_theta()).
  *
  *   fix ID group polygon/shape FILE density RHO
  *
  * FILE, one particle per line ('#' starts a comment):
- *   atom-ID  nparts  nv x1 y1 ... x_nv y_nv  [nv x1 y1 ...]
+ *   atom-ID  nparts  nv x1 y1 ... x_nv y_nv  [nv x1 y1 ...]  [theta T]
  * each part counter-clockwise and convex, 3..MAX_CORNERS corners, in the
- * body frame. The fix sets each atom's mass rho * area, its radius (the
+ * body frame, and the particle's angle T (default 0). The fix sets each atom's mass rho * area, its radius (the
  * largest distance of a corner from the centre of mass: the neighbour
  * lists' contact range) and its moment of inertia rho * J. It refuses a
  * part that is not convex or is clockwise, and a particle whose area

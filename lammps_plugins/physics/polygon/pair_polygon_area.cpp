@@ -7,6 +7,7 @@
 #include "fix_peratom_store.h"
 #include "fix_polygon_shape.h"
 #include "force.h"
+#include "group.h"
 #include "memory.h"
 #include "modify.h"
 #include "neigh_list.h"
@@ -26,8 +27,22 @@ using namespace PolygonContact;
 
 static const char HISTORY_ID[] = "POLYGON_AREA_HISTORY";
 
+// a circle holding the polygon: about the mean of its corners, out to the farthest one
+static void bounding_circle(const Polygon &p, Vec2 &centre, double &reach)
+{
+  Vec2 m{0.0, 0.0};
+  for (int k = 0; k < p.n; k++) m = m + p.v[k];
+  centre = (1.0 / p.n) * m;
+  double r2 = 0.0;
+  for (int k = 0; k < p.n; k++) {
+    const Vec2 d = p.v[k] - centre;
+    r2 = std::fmax(r2, dot(d, d));
+  }
+  reach = std::sqrt(r2);
+}
+
 PairPolygonArea::PairPolygonArea(LAMMPS *lmp) :
-    Pair(lmp), law{0.0, 0.0, 0.0, 1.0 / 3.0}, max_contacts(48), history(nullptr), shape(nullptr),
+    Pair(lmp), law{0.0, 0.0, 0.0, 1.0 / 3.0}, max_contacts(48), wallbit(0), history(nullptr), shape(nullptr),
     scratch(nullptr)
 {
   single_enable = 0;
@@ -56,12 +71,12 @@ void PairPolygonArea::allocate()
   memory->create(cutsq, n, n, "pair:cutsq");
 }
 
-// pair_style polygon/area Y gamma mu [kt_ratio R] [contacts N]
+// pair_style polygon/area Y gamma mu [kt_ratio R] [contacts N] [walls GROUP]
 void PairPolygonArea::settings(int narg, char **arg)
 {
   const std::string style = "pair_style polygon/area";
   if (narg < 3 || narg % 2 == 0)
-    error->all(FLERR, "Illegal {} command: expected Y gamma mu [kt_ratio R] [contacts N]", style);
+    error->all(FLERR, "Illegal {} command: expected Y gamma mu [kt_ratio R] [contacts N] [walls GROUP]", style);
   law.youngs = PluginArgs::positive(error, style + ": Y", arg[0]);
   law.gamma = PluginArgs::number(error, style + ": gamma", arg[1]);
   law.mu = PluginArgs::number(error, style + ": mu", arg[2]);
@@ -69,13 +84,16 @@ void PairPolygonArea::settings(int narg, char **arg)
   if (law.mu < 0.0) error->all(FLERR, "{}: mu must be >= 0, got {}", style, arg[2]);
   law.kt_ratio = 1.0 / 3.0;
   max_contacts = 48;
+  walls.clear();
   for (int iarg = 3; iarg < narg; iarg += 2) {
-    if (strcmp(arg[iarg], "kt_ratio") == 0)
+    if (strcmp(arg[iarg], "walls") == 0)
+      walls = arg[iarg + 1];
+    else if (strcmp(arg[iarg], "kt_ratio") == 0)
       law.kt_ratio = PluginArgs::number(error, style + ": kt_ratio", arg[iarg + 1]);
     else if (strcmp(arg[iarg], "contacts") == 0)
       max_contacts = static_cast<int>(PluginArgs::integer(error, style + ": contacts", arg[iarg + 1]));
     else
-      error->all(FLERR, "{}: unknown keyword {} (use kt_ratio or contacts)", style, arg[iarg]);
+      error->all(FLERR, "{}: unknown keyword {} (use kt_ratio, contacts or walls)", style, arg[iarg]);
   }
   if (law.kt_ratio < 0.0) error->all(FLERR, "{}: kt_ratio must be >= 0, got {}", style, law.kt_ratio);
   if (max_contacts < 1 || max_contacts > 1000)
@@ -107,6 +125,12 @@ void PairPolygonArea::init_style()
   if (!comm->ghost_velocity)
     error->all(FLERR, "Pair polygon/area requires ghost atoms store velocity (comm_modify vel yes)");
   shape = FixPolygonShape::find(modify, error, "Pair polygon/area");
+  wallbit = 0;
+  if (!walls.empty()) {
+    const int g = group->find(walls);
+    if (g < 0) error->all(FLERR, "Pair polygon/area: no group {} for walls", walls);
+    wallbit = group->bitmask[g];
+  }
   neighbor->add_request(this, NeighConst::REQ_FULL | NeighConst::REQ_SIZE);
 
   const int width = 1 + RECORD * max_contacts;
@@ -134,6 +158,7 @@ void PairPolygonArea::compute(int eflag, int vflag)
   double **x = atom->x, **v = atom->v, **f = atom->f, **omega = atom->omega, **torque = atom->torque;
   double *radius = atom->radius, *rmass = atom->rmass;
   tagint *tag = atom->tag;
+  int *mask = atom->mask;
   double **store = history->store;
   // the setup force call re-evaluates the step the history already holds
   // (after a restart, or between runs): it must not slip the springs again
@@ -142,6 +167,8 @@ void PairPolygonArea::compute(int eflag, int vflag)
   const int inum = list->inum;
   int *ilist = list->ilist, *numneigh = list->numneigh, **firstneigh = list->firstneigh;
   Polygon own[FixPolygonShape::MAX_PARTS], other[FixPolygonShape::MAX_PARTS];
+  Vec2 own_centre[FixPolygonShape::MAX_PARTS], other_centre[FixPolygonShape::MAX_PARTS];
+  double own_reach[FixPolygonShape::MAX_PARTS], other_reach[FixPolygonShape::MAX_PARTS];
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
@@ -149,21 +176,35 @@ void PairPolygonArea::compute(int eflag, int vflag)
     const int nold = static_cast<int>(old[0]);
     int nnew = 0;
     const int nown = shape->parts(i);
-    for (int k = 0; k < nown; k++) shape->world_part(i, k, own[k]);
+    for (int k = 0; k < nown; k++) {
+      shape->world_part(i, k, own[k]);
+      bounding_circle(own[k], own_centre[k], own_reach[k]);
+    }
     const Body bi{{x[i][0], x[i][1]}, {v[i][0], v[i][1]}, omega[i][2]};
+    const bool wall_i = mask[i] & wallbit;
     int *jlist = firstneigh[i];
     for (int jj = 0; jj < numneigh[i]; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
+      const bool wall_j = mask[j] & wallbit;
+      if (wall_i && wall_j) continue;
       const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1];
       const double radsum = radius[i] + radius[j];
       if (dx * dx + dy * dy >= radsum * radsum) continue;
       const int nother = shape->parts(j);
-      for (int k = 0; k < nother; k++) shape->world_part(j, k, other[k]);
+      for (int k = 0; k < nother; k++) {
+        shape->world_part(j, k, other[k]);
+        bounding_circle(other[k], other_centre[k], other_reach[k]);
+      }
       const Body bj{{x[j][0], x[j][1]}, {v[j][0], v[j][1]}, omega[j][2]};
-      const double m_reduced = rmass[i] * rmass[j] / (rmass[i] + rmass[j]);
+      // a wall is a body of infinite mass: the contact's reduced mass is the particle's
+      const double m_reduced = wall_i ? rmass[j] : wall_j ? rmass[i] : rmass[i] * rmass[j] / (rmass[i] + rmass[j]);
       const bool i_first = tag[i] < tag[j];
       for (int a = 0; a < nown; a++)
         for (int b = 0; b < nother; b++) {
+          // parts whose circles about their corners' mean do not meet cannot touch
+          const Vec2 gap = own_centre[a] - other_centre[b];
+          const double reach = own_reach[a] + other_reach[b];
+          if (dot(gap, gap) >= reach * reach) continue;
           double xi = 0.0;
           for (int m = 0; m < nold; m++) {
             const double *o = old + 1 + RECORD * m;
@@ -225,6 +266,9 @@ void PairPolygonArea::write_restart_settings(FILE *fp)
   double values[4] = {law.youngs, law.gamma, law.mu, law.kt_ratio};
   fwrite(values, sizeof(double), 4, fp);
   fwrite(&max_contacts, sizeof(int), 1, fp);
+  int n = static_cast<int>(walls.size());
+  fwrite(&n, sizeof(int), 1, fp);
+  fwrite(walls.data(), sizeof(char), n, fp);
 }
 
 void PairPolygonArea::read_restart_settings(FILE *fp)
@@ -234,8 +278,14 @@ void PairPolygonArea::read_restart_settings(FILE *fp)
     utils::sfread(FLERR, values, sizeof(double), 4, fp, nullptr, error);
     utils::sfread(FLERR, &max_contacts, sizeof(int), 1, fp, nullptr, error);
   }
+  int n = 0;
+  if (comm->me == 0) utils::sfread(FLERR, &n, sizeof(int), 1, fp, nullptr, error);
   MPI_Bcast(values, 4, MPI_DOUBLE, 0, world);
   MPI_Bcast(&max_contacts, 1, MPI_INT, 0, world);
+  MPI_Bcast(&n, 1, MPI_INT, 0, world);
+  walls.assign(n, ' ');
+  if (comm->me == 0 && n) utils::sfread(FLERR, walls.data(), sizeof(char), n, fp, nullptr, error);
+  MPI_Bcast(walls.data(), n, MPI_CHAR, 0, world);
   law = {values[0], values[1], values[2], values[3]};
 }
 

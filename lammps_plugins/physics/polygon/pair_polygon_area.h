@@ -2,8 +2,12 @@
  * particles (seeds/002_*.txt, section 2.1, eqs. 1-2; polygon_contact_law.h),
  * on the outlines of fix polygon/shape. See doc/pair_polygon_area.rst.
  *
- *   pair_style polygon/area Y gamma mu [kt_ratio R] [contacts N]
+ *   pair_style polygon/area Y gamma mu [kt_ratio R] [contacts N] [walls GROUP]
  *   pair_coeff * *
+ *
+ * The atoms of GROUP are walls: bodies of infinite mass (a contact's
+ * reduced mass is the particle's), moved by other fixes, which do not
+ * touch each other.
  *
  * Every convex part of a particle meets every part of each neighbour whose
  * circumcircle it reaches. Each owned atom keeps a record of each part
@@ -20,6 +24,8 @@
 
 #include "pair.h"
 #include "polygon_contact_law.h"
+
+#include <string>
 
 namespace LAMMPS_NS {
 
@@ -44,6 +50,8 @@ class PairPolygonArea : public Pair {
  private:
   PolygonContact::Params law;
   int max_contacts;
+  std::string walls;    // the group of wall atoms, or empty
+  int wallbit;
   class FixPerAtomStore *history;
   class FixPolygonShape *shape;
   double *scratch;    // one atom's new records

@@ -20,13 +20,16 @@
  *
  * Tangential. The seed uses a DAE formulation of static friction (its
  * ref. [13]); this is the stand-in issue 36 allows: a spring on the
- * accumulated tangential slip xi at P, F_t = -k_t xi, capped by Coulomb,
- * |F_t| <= mu F_n, xi held at the cap while sliding. k_t follows the
- * contact's normal stiffness, dF_el/d(overlap depth) = Y |S2 - S1| / l:
- * k_t = kt_ratio Y |S2 - S1| / l. kt_ratio 1/3 makes the tangential
- * oscillation of a disc contact as fast as the normal one
- * (k_t / k_n = I / (I + m r^2) with I = m r^2 / 2), so the time step
- * bound of the normal spring covers it. It is a parameter.
+ * accumulated tangential slip xi at P with a dashpot on the slip speed v_t,
+ * F_t = -k_t xi - c_t v_t, capped by Coulomb, |F_t| <= mu F_n, xi held at
+ * the cap while sliding. k_t follows the contact's normal stiffness,
+ * dF_el/d(overlap depth) = Y |S2 - S1| / l: k_t = kt_ratio Y |S2 - S1| / l.
+ * kt_ratio 1/3 makes the tangential oscillation of a disc contact as fast
+ * as the normal one (k_t / k_n = I / (I + m r^2) with I = m r^2 / 2), so
+ * the time step bound of the normal spring covers it. The dashpot has the
+ * normal one's damping ratio, c_t = gamma sqrt(m k_t): an undamped spring
+ * would leave a resting particle rocking for ever on its contacts (the DAE
+ * friction of the seed has no such spring). Both are parameters.
  *
  * 2-D: z is out of the plane, omega is the z spin, torques are z scalars.
  * The force returned acts on particle 2 at P; particle 1 gets its negative.
@@ -124,14 +127,16 @@ inline ContactForce contact(const Params &prm, const Polygon &p1, const Polygon 
   const double fn = (prm.youngs * o.area + prm.gamma * std::sqrt(m_reduced * prm.youngs) * rate) / l;
   f.f_normal = fn > 0.0 ? fn : 0.0;
 
-  // slip of 2 against 1 at P along t; the spring pushes it back
+  // slip of 2 against 1 at P along t; the spring and its dashpot push it back
   const double kt = prm.kt_ratio * prm.youngs * w / l;
-  xi += dot(velocity_at(b2, P) - velocity_at(b1, P), t) * dt;
-  double ft = -kt * xi;
+  const double ct = prm.gamma * std::sqrt(m_reduced * kt);
+  const double vt = dot(velocity_at(b2, P) - velocity_at(b1, P), t);
+  xi += vt * dt;
+  double ft = -kt * xi - ct * vt;
   const double cap = prm.mu * f.f_normal;
   if (std::fabs(ft) > cap) {
     ft = ft > 0.0 ? cap : -cap;
-    xi = kt > 0.0 ? -ft / kt : 0.0;
+    xi = kt > 0.0 ? -(ft + ct * vt) / kt : 0.0;
   }
   f.f_tangential = ft;
   f.force = f.f_normal * n + ft * t;

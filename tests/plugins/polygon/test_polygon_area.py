@@ -2,9 +2,12 @@
 
 Through decks/validation/polygon_forces.in, against:
 * a peer built on shapely (GEOS), sharing no code with the plugin: each part
-  pair's overlap area, centroid and outline crossings, then eqs. 1-2 and the
-  torques, summed per particle, for a scene of convex particles and
-  three-part L-shaped clusters, moving and spinning;
+  pair's overlap area, centroid and outline crossings, then eqs. 1-2, the
+  tangential dashpot (the spring starts unstretched) and the torques, summed
+  per particle, for a scene of convex particles and three-part L-shaped
+  clusters, moving and spinning;
+* a block on a fixed floor (a wall): it holds below atan(mu), and slides at
+  g (sin - mu cos) above it, at g sin without friction;
 * Newton's third law and the balance of torques about the origin;
 * two ranks against one, after 400 steps with the tangential springs loaded;
 * a restart in the middle against a run without a break (the same bytes);
@@ -65,7 +68,7 @@ def _moments(corners):
 
 
 def peer_forces(sc):
-    """Per particle (force x, force y, torque z) from eqs. 1-2 with shapely's overlaps (tangential 0 at step 0)."""
+    """Per particle (force x, force y, torque z) from eqs. 1-2 and the tangential dashpot, with shapely's overlaps."""
     bodies = []
     for p in sc["particles"]:
         moments = [_moments(c) for c in p["parts"]]
@@ -104,7 +107,12 @@ def peer_forces(sc):
 
                     rate = chord * (vel(bi, mid) - vel(bj, mid)) @ n
                     fn = max(0.0, (Y * overlap.area + GAMMA * math.sqrt(m * Y) * rate) / length)
-                    f = fn * n    # on j
+                    # at step 0 the spring is unstretched: the tangential force is the dashpot's, capped
+                    t = np.array([-n[1], n[0]])
+                    kt = Y * chord / length / 3
+                    ft = -GAMMA * math.sqrt(m * kt) * ((vel(bj, P) - vel(bi, P)) @ t)
+                    ft = max(-MU * fn, min(MU * fn, ft))
+                    f = fn * n + ft * t    # on j
                     out[j, :2] += f
                     out[i, :2] -= f
                     out[j, 2] += (P - bj["com"])[0] * f[1] - (P - bj["com"])[1] * f[0]
@@ -192,3 +200,38 @@ def test_a_restart_continues_the_run_exactly(tmp_path):
     run_deck(deck, out, {"mode": "read", "shapes": path})
     assert (out / "end.read").read_bytes().split(b"ITEM: ATOMS")[1] == \
         (out / "end.write").read_bytes().split(b"ITEM: ATOMS")[1]
+
+
+def _incline(tmp_path, tilt, mu=MU):
+    """A 0.1 m square resting (1e-4 m deep) on a 3 m floor, released under gravity tilted by `tilt`."""
+    floor = [[-1.5, -0.2], [1.5, -0.2], [1.5, 0.0], [-1.5, 0.0]]
+    h = 0.05 - 1e-4
+    block = [[-0.05, -0.05 + h], [0.05, -0.05 + h], [0.05, 0.05 + h], [-0.05, 0.05 + h]]
+    path = tmp_path / f"incline{tilt}.json"
+    path.write_text(json.dumps({"particles": [{"parts": [floor]}, {"parts": [block]}]}))
+    out = tmp_path / f"incline{tilt}"
+    run_deck("tests/plugins/polygon/polygon_incline.in", out,
+             {"shapes": path, "tilt": tilt, "Y": 1e7, "gamma": 1.0, "mu": mu, "dt": 1e-4, "t_end": 0.8})
+    return np.loadtxt(out / "track.txt")[:, 1:]    # time, x, y, vx, omega of the block
+
+
+def test_a_block_holds_below_the_friction_angle(tmp_path):
+    t, x, y, vx, w = _incline(tmp_path, 20.0).T    # tan 20 deg = 0.36 < mu = 0.5
+    late = t > 0.4
+    assert np.abs(vx[late]).max() < 1e-3 and np.abs(x[-1] - x[0]) < 1e-3
+    assert np.abs(w[late]).max() < 1e-2, "the block should neither slide nor rock"
+
+
+def test_a_block_slides_above_it_at_g_sin_minus_mu_cos(tmp_path):
+    tilt = 35.0
+    t, x, y, vx, w = _incline(tmp_path, tilt).T
+    sliding = (t > 0.2) & (t < 0.8)
+    a = np.polyfit(t[sliding], vx[sliding], 1)[0]
+    th = math.radians(tilt)
+    expected = 9.81 * (math.sin(th) - MU * math.cos(th))    # 1.609 m/s^2
+    assert a == pytest.approx(expected, rel=0.02)
+    # without friction it would be g sin: the friction is what slows it
+    (tmp_path / "free").mkdir()
+    t0, x0, y0, vx0, w0 = _incline(tmp_path / "free", tilt, mu=0.0).T
+    a0 = np.polyfit(t0[sliding], vx0[sliding], 1)[0]
+    assert a0 == pytest.approx(9.81 * math.sin(th), rel=0.02)
