@@ -58,6 +58,10 @@ def test_make_crosscheck_tiny_writes_its_table_and_conserves_atoms(tmp_path):
     assert labels == [label for _, label, _ in METRICS]
     summary = json.loads((out / "table.json").read_text())
     assert summary["preset"] == "tiny" and summary["seeds"] == [1, 2]
+    made = json.loads((out / "provenance.json").read_text())
+    assert made["command"].startswith("crosscheck.py --preset tiny --seeds 1,2") and made["seeds"] == [1, 2]
+    assert {"written_at_commit", "tree_dirty", "machine", "written", "inputs"} <= set(made)
+    assert "decks/chute.in" in made["inputs"]
     for engine in ENGINES:
         for seed in ("1", "2"):
             run = summary["runs"][engine][seed]

@@ -25,7 +25,8 @@ atom-steps per second and the atoms at start and end; then each difference
 against the seed-to-seed scatter: d = mean(B) - mean(A), s = sqrt((sd_A^2 +
 sd_B^2) / 2) (the pooled scatter of one run), z = d / (s sqrt(2 / n)) (the
 difference in standard errors of the difference of two means of n seeds).
-|z| > 2 is printed "beyond scatter". Writes OUT/table.md and OUT/table.json;
+|z| > 2 is printed "beyond scatter". Writes OUT/table.md, OUT/table.json and
+OUT/provenance.json (command, commit, machine, date, inputs);
 finished runs are kept (their run.json), ``--fresh`` redoes them. The runs
 read a copy of decks/ taken at the start (OUT/deck_snapshot), as sweeps do.
 
@@ -273,6 +274,11 @@ def main(argv=None) -> int:
     text = table_markdown(summary, args.preset, args.seeds)
     write_json(out / "table.json", summary)
     write_atomic(out / "table.md", text.encode())
+    # how the table was made: the command, commit (dirty or not), machine, date, the inputs' blobs
+    from workflows.sweeps.provenance import record
+
+    write_json(out / "provenance.json", {**record(), "preset": args.preset, "seeds": args.seeds,
+                                         "settings": dict(args.set)})
     print(text)
     print(f"crosscheck: {out / 'table.md'}, {out / 'table.json'}")
     return 0
