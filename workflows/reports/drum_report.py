@@ -182,7 +182,8 @@ def main(argv=None) -> int:
                              read_energy(run / "energy.txt"))
         rows.append({**{k: p.get(k) for k in INDEX_COLUMNS}, "shapes": shape, "preset": args.preset,
                      "seed": (record.get("variables") or {}).get("seed", 1), "status": "ok",
-                     "wall_s": record.get("wall_s"), "grain_discs": facts["grain_discs"]})
+                     # (the polygon model has no discs: its count of convex parts stands there)
+                     "wall_s": record.get("wall_s"), "grain_discs": facts.get("grain_discs", facts.get("parts"))})
         print(f"{shape}: phi_R {_fmt(p['angle_of_repose'])}, phi_MS {_fmt(p['angle_of_marginal_stability'])}, "
               f"{p['n_avalanches']} avalanches")
     if not runs:
