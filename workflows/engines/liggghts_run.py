@@ -3,6 +3,7 @@
     python -m workflows.engines.liggghts_run -var start_in START.data -var out DIR
                                      [-var preset tiny|small|paper] [-var dam 1]
                                      [-var angle 40] [-var arc_tolerance 1e-6] [-var max_facet 0.05]
+                                     [-var checkpoint_every N] [-var resume 1] [-var max_wall_s S]
                                      [-var NAME VALUE ...]
 
 START.data is a settled fill written by decks/chute.in (``-var settle_only 1
@@ -15,8 +16,12 @@ serially from the project root and writes DIR/run.json: the deck, preset,
 variables (the command line's and the deck's derived values.txt), engine
 version, git revision, ranks and wall time, in decks/chute.in's layout.
 
+``checkpoint_every N`` (steps), ``resume 1`` and ``max_wall_s S`` run the flow
+in segments with a restart between them (workflows/engines/liggghts_segments.py).
+
 Exit 0 on success, 1 when LIGGGHTS fails (its log tail is printed), 2 on bad
-arguments, 3 when ``liggghts`` is missing (``make liggghts`` installs it).
+arguments, 3 when ``liggghts`` is missing (``make liggghts`` installs it), 75
+when max_wall_s stopped the run between segments.
 """
 
 from __future__ import annotations
@@ -150,20 +155,27 @@ def git_revision() -> str:
         return "unknown"
 
 
-def run(variables: dict, timeout: float = 7200, root: Path = PROJECT_ROOT) -> Path:
-    """Check, prepare and run the deck from ``root`` (the project, or a copy of its decks/);
-    returns the output folder."""
-    variables = check(dict(variables))
-    exe = liggghts_executable()
-    out = Path(variables["out"]).resolve()
-    out.mkdir(parents=True, exist_ok=True)
-    for stale in ("run.json", "values.txt", "forces.txt", "dump.flow", "dump.deposit"):
-        (out / stale).unlink(missing_ok=True)
-    dam_thick = _number(variables, "dam_thick", 0.05) if variables.get("dam", "0") == "1" else None
-    write_meshes(out / "meshes", _number(variables, "angle", 40), dam_thick,
-                 _number(variables, "arc_tolerance", ARC_TOLERANCE), _number(variables, "max_facet", MAX_FACET))
-    atoms = start_with_types(Path(variables["start_in"]), out / "start.data")
-    deck_vars = {**variables, "out": str(out), "meshes": str(out / "meshes"), "start_in": str(out / "start.data")}
+def _runner_options(variables: dict) -> tuple[int, bool, float]:
+    """checkpoint_every (steps, 0 off), resume (0|1), max_wall_s (0 off): the runner's, not the deck's."""
+    every_text = variables.pop("checkpoint_every", "0")
+    resume_text = variables.pop("resume", "0")
+    wall_text = variables.pop("max_wall_s", "0")
+    try:
+        every = int(every_text)
+    except ValueError:
+        every = -1
+    if every < 0:
+        raise RunError(f"-var checkpoint_every must be a whole number of steps >= 0, got {every_text}", 2)
+    if resume_text not in ("0", "1"):
+        raise RunError(f"-var resume must be 0 or 1, got {resume_text}", 2)
+    wall = _number({"max_wall_s": wall_text}, "max_wall_s", 0)
+    if wall < 0:
+        raise RunError(f"-var max_wall_s must be >= 0, got {wall_text}", 2)
+    return every, resume_text == "1", wall
+
+
+def _launch(exe: str, deck_vars: dict, timeout: float, root: Path, log_dir: Path) -> tuple[float, str]:
+    """One LIGGGHTS run of the deck; its wall time and output, or RunError."""
     # (not -screen none: LIGGGHTS 3.8's mesh reader writes to the screen unchecked and crashes)
     cmd = [exe, "-in", DECK, "-log", "none"]    # the deck logs to ${out}; no log.liggghts in the cwd
     for name, value in deck_vars.items():
@@ -175,12 +187,59 @@ def run(variables: dict, timeout: float = 7200, root: Path = PROJECT_ROOT) -> Pa
     except subprocess.TimeoutExpired:
         raise RunError(f"liggghts ran past {timeout:.0f} s", 1) from None
     wall = time.perf_counter() - start
-    log = out / "log.liggghts"
+    log = log_dir / "log.liggghts"
     text = proc.stdout + proc.stderr + (log.read_text(errors="replace") if log.is_file() else "")
     # LIGGGHTS can exit 0 after an error on a rank; an ERROR line is a failure either way
     if proc.returncode != 0 or re.search(r"^ERROR", text, re.MULTILINE):
         tail = "\n".join(line for line in text.splitlines()[-15:])
         raise RunError(f"{DECK} failed (exit {proc.returncode}):\n{tail}", 1)
+    return wall, text
+
+
+def run(variables: dict, timeout: float = 7200, root: Path = PROJECT_ROOT) -> Path:
+    """Check, prepare and run the deck from ``root`` (the project, or a copy of its decks/);
+    returns the output folder. With checkpoint_every N or resume 1, in segments (liggghts_segments)."""
+    from workflows.engines import liggghts_segments
+
+    variables = dict(variables)
+    every, resume, max_wall_s = _runner_options(variables)
+    variables = check(variables)
+    exe = liggghts_executable()
+    out = Path(variables["out"]).resolve()
+    out.mkdir(parents=True, exist_ok=True)
+    dam_thick = _number(variables, "dam_thick", 0.05) if variables.get("dam", "0") == "1" else None
+    deck_vars = {**variables, "out": str(out), "meshes": str(out / "meshes"), "start_in": str(out / "start.data")}
+    atoms = 0
+
+    def prepare():
+        nonlocal atoms
+        write_meshes(out / "meshes", _number(variables, "angle", 40), dam_thick,
+                     _number(variables, "arc_tolerance", ARC_TOLERANCE), _number(variables, "max_facet", MAX_FACET))
+        atoms = start_with_types(Path(variables["start_in"]), out / "start.data")
+
+    texts = []
+    if every or resume:
+        def launch(segment_vars):
+            wall, text = _launch(exe, segment_vars, timeout, root, Path(segment_vars["out"]))
+            texts.append(text)
+            return wall
+        try:
+            made = liggghts_segments.run_segments(out, deck_vars, launch, every, resume, max_wall_s, prepare)
+        except liggghts_segments.Stopped as stop:
+            raise RunError(str(stop), liggghts_segments.STOPPED_FOR_TIME) from None
+        except ValueError as error:
+            raise RunError(str(error), 2) from None
+        if not made:    # finished before: nothing done
+            return out
+        atoms = data_file_atoms(out / "start.data")
+        wall, segments = made["wall_s"], made["segments"]
+    else:
+        for stale in ("run.json", "values.txt", "forces.txt", "dump.flow", "dump.deposit"):
+            (out / stale).unlink(missing_ok=True)
+        prepare()
+        wall, text = _launch(exe, deck_vars, timeout, root, out)
+        texts.append(text)
+        segments = None
     values = read_values(out / "values.txt")
     record = {
         "deck": "chute_liggghts",
@@ -189,12 +248,14 @@ def run(variables: dict, timeout: float = 7200, root: Path = PROJECT_ROOT) -> Pa
         "out": str(out),
         "variables": {**deck_vars, **values, "start_source": str(Path(variables["start_in"]).resolve()),
                       "start_atoms": str(atoms)},
-        "liggghts_version": engine_version(text),
+        "liggghts_version": engine_version(texts[-1]),
         "git_revision": git_revision(),
         "nprocs": 1,
         "wall_s": wall,
         "finished": time.strftime("%Y-%m-%dT%H:%M:%S%z"),
     }
+    if segments is not None:
+        record["segments"] = segments
     write_json(out / "run.json", record, sort_keys=True)
     return out
 
