@@ -1,0 +1,164 @@
+"""Study 003: which of our scene's choices make the rolled-away discs (issue 37, step 2).
+
+    python -m workflows.reports.roller_hypotheses [--out results/003_bidisperse/rollers]
+        [--work out/roller_hypotheses] [--seeds 1 2 3] [--jobs 2]
+
+Each hypothesis is one change of decks/bidisperse.in (its variables, so the
+command is the deck's), run at ``small`` for the cases of rollers_report
+(ratio 5 at v_s 0.05 and 0.2; ratio 1.5 at v_s 0) and each seed. Per case it
+gives the mean over seeds of the runaway count (discs that end beyond the
+body's front: postprocess runout), mu_global, mu_body and the front (x of
+the front percentile, in large diameters beyond the foot), each with its
+standard error, and the change against the baseline with Welch's p. Writes
+OUT/hypotheses.json, OUT/hypotheses.md (one row per hypothesis and case)
+and OUT/hypotheses_provenance.json. Finished runs in --work are analysed
+again without rerunning.
+
+The hypotheses here are those the deck's variables reach. Those that need a
+new deck option (a foot arc, the wall's own friction and restitution, the
+gate's lifting, rolling resistance) are listed in hypotheses.md as not run.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+import numpy as np
+
+from postprocess.io.output import write_atomic, write_json
+from workflows.engines.deck_runner import PROJECT_ROOT, DeckError, run_deck
+
+DECK = "decks/bidisperse.in"
+CASES = {"ratio 5, v_s 0.05": {"ratio": 5, "vs": 0.05}, "ratio 5, v_s 0.2": {"ratio": 5, "vs": 0.2},
+         "ratio 1.5, v_s 0": {"ratio": 1.5, "vs": 0.0}}
+# label -> (variables, what it tests)
+HYPOTHESES = {
+    "baseline": ({}, "today's deck at small (k_L x 1/10, Walton-Braun, mu 0.5, travel 50 d_l, box 30 d_l)"),
+    "study's k_L": ({"kL": 1.0}, "the softened contact of small (k_L x 1/10) against the study's k_L"),
+    "hooke contact": ({"contact": "hooke"}, "the contact law: LAMMPS hooke with e = 0.2 for discs and walls "
+                                            "instead of Walton-Braun"),
+    "travel 25 d_l": ({"travel": 25}, "the length unit: the release 25 large diameters up the incline, not 50"),
+    "box 15 d_l": ({"box_len": 15}, "the deposit box's shape: 15 large diameters long, not 30 (deeper)"),
+    "longer settle": ({"settle_ke": 1e-8, "settle_max": 400}, "the settling before release: E_k below 1e-8 of "
+                                                             "E_p, not 1e-6"),
+    "mu 0.7 (diagnostic)": ({"mu": 0.7}, "friction above the study's 0.5, discs and walls: a diagnostic"),
+}
+NOT_RUN = {
+    "the foot's transition arc": "the deck's foot is a sharp corner; an arc of a few d_l needs a new region",
+    "the walls' own friction and restitution": "the deck gives discs and walls one mu and one e (Table 1)",
+    "the gate lifted, not removed at once": "the deck removes the gate in one step",
+    "rolling resistance": "pair gran/walton-braun has none; a diagnostic needs a rolling torque in the style",
+}
+RUN = {"preset": "small", "init": "mixed"}
+
+
+def folder(work: Path, hypothesis: str, case: str, seed: int) -> Path:
+    slug = lambda text: "".join(c if c.isalnum() else "_" for c in text).strip("_")
+    return work / slug(hypothesis) / slug(case) / f"seed{seed}"
+
+
+def measure(run: Path, ratio: float) -> dict:
+    from postprocess.io.dump import read_last
+    from postprocess.runout import Runout
+
+    initial, final = read_last(run / "dump.initial"), read_last(run / "dump.final")
+    r = Runout(flow_axis="x", vertical_axis="y").run([initial, final]).results
+    return {"runaway_count": r["runaway_count"], "mu_global": r["mu_global"], "mu_body": r["mu_body"],
+            "front": r["front"] / ratio}    # the deck's unit is d_s; the foot is at x = 0
+
+
+def one(work: Path, hypothesis: str, case: str, seed: int) -> dict | str:
+    run = folder(work, hypothesis, case, seed)
+    if not (run / "run.json").exists():
+        try:
+            run_deck(DECK, run, {**RUN, **CASES[case], **HYPOTHESES[hypothesis][0], "seed": seed}, timeout=3600)
+        except DeckError as error:
+            lines = [ln for ln in str(error).splitlines() if ln.startswith("ERROR")]
+            return lines[-1] if lines else str(error).splitlines()[0]
+    return measure(run, CASES[case]["ratio"])
+
+
+def summarise(values: dict, seeds: list[int]) -> dict:
+    from scipy import stats
+
+    table = {}
+    for (hypothesis, case), runs in values.items():
+        ok = [r for r in runs if isinstance(r, dict)]
+        row = {"seeds": len(ok), "failed": [r for r in runs if isinstance(r, str)]}
+        base = [r for r in values[("baseline", case)] if isinstance(r, dict)]
+        for key in ("runaway_count", "mu_global", "mu_body", "front"):
+            x = np.array([r[key] for r in ok if r[key] is not None], float)
+            b = np.array([r[key] for r in base if r[key] is not None], float)
+            row[key] = float(x.mean()) if len(x) else None
+            row[key + "_se"] = float(x.std(ddof=1) / math.sqrt(len(x))) if len(x) > 1 else None
+            if hypothesis != "baseline" and len(x) > 1 and len(b) > 1:
+                row[key + "_p"] = float(stats.ttest_ind(x, b, equal_var=False).pvalue)
+        table[f"{hypothesis} | {case}"] = row
+    return table
+
+
+def markdown(table: dict, seeds: list[int]) -> str:
+    def cell(row, key, digits):
+        if row.get(key) is None:
+            return "-"
+        text = f"{row[key]:.{digits}f}"
+        if row.get(key + "_se") is not None:
+            text += f" +- {row[key + '_se']:.{digits}f}"
+        if row.get(key + "_p") is not None:
+            text += f" (p {row[key + '_p']:.2g})"
+        return text
+
+    lines = ["# Study 003: where the rollers come from, one hypothesis at a time", "",
+             f"Written by `python -m workflows.reports.roller_hypotheses` (workflows/reports/roller_hypotheses.py): "
+             f"`decks/bidisperse.in -var preset small -var init mixed` with each hypothesis's variables, seeds "
+             f"{', '.join(map(str, seeds))}; mean +- standard error over seeds, and Welch's p against the baseline "
+             "of the same case. runaway: discs ending beyond the body's front; front: in large diameters beyond "
+             "the foot.", "",
+             "| hypothesis | variables | case | runaway | mu_global | mu_body | front |", "|---|---|---|---|---|---|---|"]
+    for key, row in table.items():
+        hypothesis, case = key.split(" | ")
+        variables = " ".join(f"-var {k} {v}" for k, v in HYPOTHESES[hypothesis][0].items()) or "(none)"
+        failed = f" ({len(row['failed'])} failed)" if row["failed"] else ""
+        lines.append(f"| {hypothesis}{failed} | `{variables}` | {case} | {cell(row, 'runaway_count', 1)} | "
+                     f"{cell(row, 'mu_global', 3)} | {cell(row, 'mu_body', 3)} | {cell(row, 'front', 1)} |")
+    lines += ["", "What each tests:", ""]
+    lines += [f"- **{h}**: {why}." for h, (_, why) in HYPOTHESES.items()]
+    lines += ["", "Not run (each needs a new deck option):", ""]
+    lines += [f"- **{h}**: {why}." for h, why in NOT_RUN.items()]
+    return "\n".join(lines) + "\n"
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m workflows.reports.roller_hypotheses",
+                                     description=__doc__.splitlines()[0])
+    parser.add_argument("--out", type=Path, default=PROJECT_ROOT / "results" / "003_bidisperse" / "rollers")
+    parser.add_argument("--work", type=Path, default=PROJECT_ROOT / "out" / "roller_hypotheses")
+    parser.add_argument("--seeds", nargs="+", type=int, default=[1, 2, 3])
+    parser.add_argument("--jobs", type=int, default=2)
+    parser.add_argument("--only", nargs="+", choices=sorted(HYPOTHESES), help="run these hypotheses (and the baseline)")
+    args = parser.parse_args(argv)
+    chosen = ["baseline"] + [h for h in HYPOTHESES if h != "baseline" and (not args.only or h in args.only)]
+    keys = [(h, c, s) for h in chosen for c in CASES for s in args.seeds]
+    with ThreadPoolExecutor(args.jobs) as pool:
+        results = list(pool.map(lambda k: one(args.work, *k), keys))
+    values = {}
+    for (h, c, _), r in zip(keys, results):
+        values.setdefault((h, c), []).append(r)
+    table = summarise(values, args.seeds)
+    from workflows.sweeps.provenance import record
+
+    args.out.mkdir(parents=True, exist_ok=True)
+    write_json(args.out / "hypotheses.json", {"seeds": args.seeds, "cases": CASES,
+                                              "hypotheses": {h: HYPOTHESES[h][0] for h in chosen}, "table": table})
+    write_json(args.out / "hypotheses_provenance.json", record())
+    write_atomic(args.out / "hypotheses.md", markdown(table, args.seeds).encode())
+    print(markdown(table, args.seeds))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
