@@ -58,32 +58,41 @@ def test_a_flat_clump_on_a_tilted_plane_holds_below_and_slides_above_atan_mu(tmp
         assert accel == pytest.approx(expected, rel=0.02)
 
 
-def tiny_rotation(out, nprocs, omega=math.pi / 20):
+def tiny_rotation(out, nprocs, omega=math.pi / 20, model="clump"):
     # tiny's turns (0.05) at pi/20 are 2 s of drum time after the 0.5 s drop
-    return run_deck(DECK, out, {"shapes": "nonconvex", "protocol": "rotate", "omega": omega}, nprocs)
+    return run_deck(DECK, out, {"model": model, "shapes": "nonconvex", "protocol": "rotate", "omega": omega}, nprocs)
 
 
+# per model: how far inside the wall's faces a centre stays, and when and how closely the pile turns
+# with the drum at omega r. The clump model's bumpy wall holds the pile to 1 % from t = 1 s; on the
+# polygon model's flat faces the particles on the steeper faces slide a little (measured 0.98-1.00
+# after the first rearrangement, 1.3-1.6 s)
+TURNING = {"clump": (lambda facts: 0.5 * facts["disc_radius"], 1.0, 0.01),
+           "polygon": (lambda facts: 0.0, 1.75, 0.03)}
+
+
+@pytest.mark.parametrize("model", ["clump", "polygon"])
 @pytest.mark.parametrize("nprocs", [1, 2])
-def test_tiny_drum_keeps_every_grain_inside_serial_and_on_two_ranks(out, nprocs):
-    tiny_rotation(out, nprocs)
+def test_tiny_drum_keeps_every_grain_inside_serial_and_on_two_ranks(out, nprocs, model):
+    tiny_rotation(out, nprocs, model=model)
     facts = json.loads((out / "particles.json").read_text())
+    clearance, settled, tolerance = TURNING[model]
     frames = list(iter_frames(out / "dump.drum.zst"))
     assert frames[-1].time == pytest.approx(2.5, abs=1e-9) and len(frames) == 251
     apothem = facts["drum_radius"] * math.cos(math.pi / 40)
     for frame in frames:
         assert frame.natoms == 40
-        # every particle's centre at least its smallest disc's reach inside the wall's faces
-        assert np.hypot(frame["x"], frame["y"]).max() < apothem - 0.5 * facts["disc_radius"]
-    if nprocs == 1:
-        # a pile below its repose angle turns with the drum: speed omega r within 1 %
+        assert np.hypot(frame["x"], frame["y"]).max() < apothem - clearance(facts)
+    if nprocs == 1 or model == "polygon":
         ratios = [np.sum(np.hypot(f["vx"], f["vy"])) / np.sum(math.pi / 20 * np.hypot(f["x"], f["y"]))
-                  for f in frames if 1.0 <= f.time <= 2.5]
-        assert np.median(ratios) == pytest.approx(1.0, abs=0.01)
+                  for f in frames if settled <= f.time <= 2.5]
+        assert np.median(ratios) == pytest.approx(1.0, abs=tolerance)
 
 
-def test_bulk_energies_are_exact_in_free_fall(out):
+@pytest.mark.parametrize("model", ["clump", "polygon"])
+def test_bulk_energies_are_exact_in_free_fall(out, model):
     # no settling drag: 1/2 M (g t)^2 and a drop of g t^2 / 2 at t = 0.005 s, no spin
-    run_deck(DECK, out, {"shapes": "nonconvex", "protocol": "rotate", "settle": 0.01,
+    run_deck(DECK, out, {"model": model, "shapes": "nonconvex", "protocol": "rotate", "settle": 0.01,
                          "settle_speed": 1e12, "turns": 1e-4})
     facts = json.loads((out / "particles.json").read_text())
     energy = np.loadtxt(out / "energy.txt")

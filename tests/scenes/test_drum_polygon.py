@@ -3,13 +3,12 @@
 * workflows.geometry.drum_polygons: a cluster's parts cover its outline; the
   ring's inner faces are the 40-gon inscribed in R_drum; the particles lie
   where the clump model puts them (same seed, same arrangement);
-* the tiny drum keeps every particle inside, serial and on two ranks, and the
-  pile turns with the drum at omega r;
-* the same free fall energies as the clump model's, exactly;
+* (the tiny drum keeping every particle inside on 1 and 2 ranks with the pile
+  turning at omega r, and the free fall's exact energies: tests/scenes/test_drum.py,
+  for both models);
 * bad input stops before any run.
 """
 
-import json
 import math
 
 import numpy as np
@@ -17,8 +16,6 @@ import pytest
 from shapely.geometry import Polygon
 from shapely.ops import unary_union
 
-from postprocess.io.dump import iter_frames
-from workflows.engines.deck_runner import run_deck
 from workflows.geometry import drum_particles, drum_polygons
 from workflows.geometry.drum_shapes import particle_sets, polygon_moments
 
@@ -59,41 +56,6 @@ def test_the_particles_start_where_the_clump_model_puts_them(shapes):
         union = unary_union([Polygon(q) for q in parts])
         assert union.symmetric_difference(Polygon(outline + shift)).area < 1e-9 * union.area
     assert np.allclose(built["areas"], clumps["areas"], rtol=1e-12)
-
-
-def tiny_rotation(out, nprocs, omega=math.pi / 20, **extra):
-    return run_deck(DECK, out, {"model": "polygon", "shapes": "nonconvex", "protocol": "rotate", "omega": omega,
-                                **extra}, nprocs)
-
-
-@pytest.mark.parametrize("nprocs", [1, 2])
-def test_tiny_drum_keeps_every_particle_inside_and_turns_the_pile(out, nprocs):
-    tiny_rotation(out, nprocs)
-    facts = json.loads((out / "particles.json").read_text())
-    frames = list(iter_frames(out / "dump.drum.zst"))
-    assert frames[-1].time == pytest.approx(2.5, abs=1e-9) and len(frames) == 251
-    apothem = facts["drum_radius"] * math.cos(math.pi / 40)
-    for frame in frames:
-        assert frame.natoms == 40
-        assert np.hypot(frame["x"], frame["y"]).max() < apothem
-    # the pile turns with the drum once its first rearrangement (1.3-1.6 s) is over: speed omega r
-    # within 3 % (measured 0.98-1.00: particles on the steeper flat faces slide a little, where the
-    # clump model's bumpy wall holds them to 1 %)
-    ratios = [np.sum(np.hypot(f["vx"], f["vy"])) / np.sum(math.pi / 20 * np.hypot(f["x"], f["y"]))
-              for f in frames if 1.75 <= f.time <= 2.5]
-    assert np.median(ratios) == pytest.approx(1.0, abs=0.03)
-
-
-def test_bulk_energies_are_exact_in_free_fall(out):
-    # no settling drag: 1/2 M (g t)^2 and a drop of g t^2 / 2 at t = 0.005 s, no spin
-    tiny_rotation(out, 1, settle=0.01, settle_speed=1e12, turns=1e-4)
-    facts = json.loads((out / "particles.json").read_text())
-    energy = np.loadtxt(out / "energy.txt")
-    row = energy[np.isclose(energy[:, 1], 0.005)][0]
-    mass = facts["density"] * facts["solid_area"]
-    assert row[5] == pytest.approx(0.5 * mass * (9.81 * 0.005) ** 2, rel=1e-6)
-    assert energy[0, 4] - row[4] == pytest.approx(0.5 * 9.81 * 0.005 ** 2, rel=1e-6)
-    assert abs(row[6]) < 1e-12
 
 
 @pytest.mark.parametrize("variables,message", [

@@ -32,35 +32,32 @@ void FixNVEPolygon::init()
   dtf = 0.5 * update->dt * force->ftm2v;
 }
 
+// half a step of velocity Verlet's kick: v and omega_z by dt/2 of force and torque
+void FixNVEPolygon::kick(int i)
+{
+  double **v = atom->v, **f = atom->f;
+  const double dtfm = dtf / atom->rmass[i];
+  v[i][0] += dtfm * f[i][0];
+  v[i][1] += dtfm * f[i][1];
+  atom->omega[i][2] += dtf * atom->torque[i][2] / shape->inertia(i);
+}
+
 void FixNVEPolygon::initial_integrate(int)
 {
-  double **x = atom->x, **v = atom->v, **f = atom->f, **omega = atom->omega, **torque = atom->torque;
-  double *rmass = atom->rmass;
+  double **x = atom->x, **v = atom->v, **omega = atom->omega;
   int *mask = atom->mask;
-  const int nlocal = atom->nlocal;
-  for (int i = 0; i < nlocal; i++) {
+  for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    const double dtfm = dtf / rmass[i];
-    v[i][0] += dtfm * f[i][0];
-    v[i][1] += dtfm * f[i][1];
+    kick(i);
     x[i][0] += dtv * v[i][0];
     x[i][1] += dtv * v[i][1];
-    omega[i][2] += dtf * torque[i][2] / shape->inertia(i);
     shape->theta(i) += dtv * omega[i][2];
   }
 }
 
 void FixNVEPolygon::final_integrate()
 {
-  double **v = atom->v, **f = atom->f, **omega = atom->omega, **torque = atom->torque;
-  double *rmass = atom->rmass;
   int *mask = atom->mask;
-  const int nlocal = atom->nlocal;
-  for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    const double dtfm = dtf / rmass[i];
-    v[i][0] += dtfm * f[i][0];
-    v[i][1] += dtfm * f[i][1];
-    omega[i][2] += dtf * torque[i][2] / shape->inertia(i);
-  }
+  for (int i = 0; i < atom->nlocal; i++)
+    if (mask[i] & groupbit) kick(i);
 }

@@ -24,6 +24,7 @@ class FixNVEPolygon : public Fix {
  private:
   double dtv, dtf;
   class FixPolygonShape *shape;
+  void kick(int);
 };
 
 }    // namespace LAMMPS_NS

@@ -5,6 +5,7 @@
 #include "domain.h"
 #include "error.h"
 #include "fix_peratom_store.h"
+#include "pair_type_flags.h"
 #include "fix_polygon_shape.h"
 #include "force.h"
 #include "group.h"
@@ -53,22 +54,14 @@ PairPolygonArea::PairPolygonArea(LAMMPS *lmp) :
 
 PairPolygonArea::~PairPolygonArea()
 {
-  if (allocated) {
-    memory->destroy(setflag);
-    memory->destroy(cutsq);
-  }
+  TypeFlags::destroy(this, memory);
   delete[] scratch;
   if (history && modify->get_fix_by_id(HISTORY_ID)) modify->delete_fix(HISTORY_ID);
 }
 
 void PairPolygonArea::allocate()
 {
-  allocated = 1;
-  int n = atom->ntypes + 1;
-  memory->create(setflag, n, n, "pair:setflag");
-  for (int i = 1; i < n; i++)
-    for (int j = i; j < n; j++) setflag[i][j] = 0;
-  memory->create(cutsq, n, n, "pair:cutsq");
+  TypeFlags::allocate(this, memory, atom->ntypes);
 }
 
 // pair_style polygon/area Y gamma mu [kt_ratio R] [contacts N] [walls GROUP]
@@ -102,19 +95,8 @@ void PairPolygonArea::settings(int narg, char **arg)
 
 void PairPolygonArea::coeff(int narg, char **arg)
 {
-  if (narg != 2)
-    error->all(FLERR, "pair_coeff for polygon/area takes only the two types (the law is set by pair_style)");
   if (!allocated) allocate();
-  int ilo, ihi, jlo, jhi;
-  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
-  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
-  int count = 0;
-  for (int i = ilo; i <= ihi; i++)
-    for (int j = MAX(jlo, i); j <= jhi; j++) {
-      setflag[i][j] = 1;
-      count++;
-    }
-  if (count == 0) error->all(FLERR, "Incorrect args for pair coefficients");
+  TypeFlags::set(this, error, atom->ntypes, narg, arg, "polygon/area");
 }
 
 void PairPolygonArea::init_style()
@@ -246,19 +228,14 @@ void PairPolygonArea::compute(int eflag, int vflag)
 void PairPolygonArea::write_restart(FILE *fp)
 {
   write_restart_settings(fp);
-  for (int i = 1; i <= atom->ntypes; i++)
-    for (int j = i; j <= atom->ntypes; j++) fwrite(&setflag[i][j], sizeof(int), 1, fp);
+  TypeFlags::write(this, atom->ntypes, fp);
 }
 
 void PairPolygonArea::read_restart(FILE *fp)
 {
   read_restart_settings(fp);
   allocate();
-  for (int i = 1; i <= atom->ntypes; i++)
-    for (int j = i; j <= atom->ntypes; j++) {
-      if (comm->me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
-      MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
-    }
+  TypeFlags::read(this, error, atom->ntypes, comm->me, world, fp);
 }
 
 void PairPolygonArea::write_restart_settings(FILE *fp)

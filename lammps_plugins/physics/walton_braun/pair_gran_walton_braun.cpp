@@ -4,6 +4,7 @@
 #include "comm.h"
 #include "error.h"
 #include "fix_peratom_store.h"
+#include "pair_type_flags.h"
 #include "force.h"
 #include "memory.h"
 #include "modify.h"
@@ -36,22 +37,14 @@ PairGranWaltonBraun::PairGranWaltonBraun(LAMMPS *lmp) :
 
 PairGranWaltonBraun::~PairGranWaltonBraun()
 {
-  if (allocated) {
-    memory->destroy(setflag);
-    memory->destroy(cutsq);
-  }
+  TypeFlags::destroy(this, memory);
   delete[] scratch;
   if (history && modify->get_fix_by_id(HISTORY_ID)) modify->delete_fix(HISTORY_ID);
 }
 
 void PairGranWaltonBraun::allocate()
 {
-  allocated = 1;
-  int n = atom->ntypes + 1;
-  memory->create(setflag, n, n, "pair:setflag");
-  for (int i = 1; i < n; i++)
-    for (int j = i; j < n; j++) setflag[i][j] = 0;
-  memory->create(cutsq, n, n, "pair:cutsq");
+  TypeFlags::allocate(this, memory, atom->ntypes);
 }
 
 // pair_style gran/walton-braun k_L e mu [kt k_S] [contacts N]
@@ -83,20 +76,8 @@ void PairGranWaltonBraun::settings(int narg, char **arg)
 
 void PairGranWaltonBraun::coeff(int narg, char **arg)
 {
-  if (narg != 2)
-    error->all(FLERR, "pair_coeff for gran/walton-braun takes only the two types (the law is "
-                      "set by pair_style)");
   if (!allocated) allocate();
-  int ilo, ihi, jlo, jhi;
-  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
-  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
-  int count = 0;
-  for (int i = ilo; i <= ihi; i++)
-    for (int j = MAX(jlo, i); j <= jhi; j++) {
-      setflag[i][j] = 1;
-      count++;
-    }
-  if (count == 0) error->all(FLERR, "Incorrect args for pair coefficients");
+  TypeFlags::set(this, error, atom->ntypes, narg, arg, "gran/walton-braun");
 }
 
 void PairGranWaltonBraun::init_style()
@@ -209,20 +190,14 @@ void PairGranWaltonBraun::compute(int eflag, int vflag)
 void PairGranWaltonBraun::write_restart(FILE *fp)
 {
   write_restart_settings(fp);
-  for (int i = 1; i <= atom->ntypes; i++)
-    for (int j = i; j <= atom->ntypes; j++) fwrite(&setflag[i][j], sizeof(int), 1, fp);
+  TypeFlags::write(this, atom->ntypes, fp);
 }
 
 void PairGranWaltonBraun::read_restart(FILE *fp)
 {
   read_restart_settings(fp);
   allocate();
-  int me = comm->me;
-  for (int i = 1; i <= atom->ntypes; i++)
-    for (int j = i; j <= atom->ntypes; j++) {
-      if (me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
-      MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
-    }
+  TypeFlags::read(this, error, atom->ntypes, comm->me, world, fp);
 }
 
 void PairGranWaltonBraun::write_restart_settings(FILE *fp)
