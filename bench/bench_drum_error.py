@@ -11,7 +11,9 @@ preset's setting (k_scale 0.01, disc radius = spacing = 0.25 R_mean,
 restitution 0.3): the stiffness x0.1 (and x1 with --stiff: the study's
 Y, ten times the steps of x0.01), the outline spacing 1.5 disc radii (fewer,
 bumpier discs: bump height 0.34 r instead of 0.13 r), the restitution 0.6,
-and seeds 2 and 3 of the base setting for the run-to-run scatter. Runs go
+the polygon model (-var model polygon: the study's own contact, at the same
+k_scale and e), and seeds 2 and 3 of the base setting for the run-to-run
+scatter. Runs go
 two at a time (--np processes), each on one core.
 Prints wall time (the deck's own, run.json), its ratio to the base run's,
 phi_R and phi_MS (mean +- sd over the counted avalanches) and their change
@@ -82,7 +84,7 @@ def main(argv=None) -> int:
     parser.add_argument("--out", type=Path, default=ROOT / "out" / "bench" / "drum_error")
     parser.add_argument("--table", type=Path, default=ROOT / "results" / "002_drum" / "bench_drum_error.txt")
     args = parser.parse_args(argv)
-    plan = [{}, {"seed": 2}, {"seed": 3}, {"k_scale": 0.1}, {"spacing": 0.375}, {"e": 0.6}]
+    plan = [{}, {"seed": 2}, {"seed": 3}, {"k_scale": 0.1}, {"spacing": 0.375}, {"e": 0.6}, {"model": "polygon"}]
     if args.stiff:
         plan.insert(1, {"k_scale": 1})
     if args.only:
