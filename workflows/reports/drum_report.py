@@ -9,7 +9,7 @@ run's drum radius, its energy log (the drum's omega per frame) and its
 stages (avalanches counted from the first stop-and-go cycle). Products:
 ``<results>/<preset>/<shapes>.json`` (scalars, the avalanche table, the run's
 variables, wall time and revision; no per-frame series), ``index.csv`` (one
-row per run), ``figures/<shapes>_<preset>.png`` and ``summary.json`` (the
+row per run), ``provenance.json``, ``figures/<shapes>_<preset>.png`` and ``summary.json`` (the
 angles, the study's qualitative findings as measured, and the speed-against-
 error table when bench/bench_drum_error.py has written it).
 """
@@ -196,6 +196,11 @@ def main(argv=None) -> int:
     if bench.exists():
         summary["bench"] = bench.read_text()
     write_json(args.results / "summary.json", summary, sort_keys=True)
+    # how the products were made: the command, commit, machine, date and the inputs' blobs
+    from workflows.sweeps.provenance import record
+
+    write_json(args.results / "provenance.json", {**record(), "runs": {s: str(args.out / f"{args.preset}_{s}")
+                                                                      for s in runs}})
     write_section(args.readme, markdown(summary))
     return 0
 
