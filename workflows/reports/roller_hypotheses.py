@@ -7,8 +7,8 @@ Each hypothesis is one change of decks/bidisperse.in (its variables, so the
 command is the deck's), run at ``small`` for the cases of rollers_report
 (ratio 5 at v_s 0.05 and 0.2; ratio 1.5 at v_s 0) and each seed. Per case it
 gives the mean over seeds of the runaway count (discs that end beyond the
-body's front: postprocess runout), mu_global, mu_body and the front (x of
-the front percentile, in large diameters beyond the foot), each with its
+body's front: postprocess runout), mu_global, mu_body and the main body's
+front and height (in large diameters beyond the foot), each with its
 standard error, and the change against the baseline with Welch's p. Writes
 OUT/hypotheses.json, OUT/hypotheses.md (one row per hypothesis and case)
 and OUT/hypotheses_provenance.json. Finished runs in --work are analysed
@@ -62,13 +62,19 @@ def folder(work: Path, hypothesis: str, case: str, seed: int) -> Path:
 
 
 def measure(run: Path, ratio: float) -> dict:
+    from postprocess.deposit import main_body
     from postprocess.io.dump import read_last
     from postprocess.runout import Runout
 
     initial, final = read_last(run / "dump.initial"), read_last(run / "dump.final")
     r = Runout(flow_axis="x", vertical_axis="y").run([initial, final]).results
+    # the main body's front and its height at the foot side, in large diameters (the deck's unit is
+    # d_s; the foot is at x = 0): the rollers are left out, as in mu_body
+    x, y, radius = (np.asarray(final[c], float) for c in ("x", "y", "radius"))
+    body = main_body(np.column_stack([x, y]), radius, radius ** 2)
     return {"runaway_count": r["runaway_count"], "mu_global": r["mu_global"], "mu_body": r["mu_body"],
-            "front": r["front"] / ratio}    # the deck's unit is d_s; the foot is at x = 0
+            "front": float((x[body] + radius[body]).max()) / ratio,
+            "height": float((y[body] + radius[body]).max()) / ratio}
 
 
 def one(work: Path, hypothesis: str, case: str, seed: int) -> dict | str:
@@ -90,7 +96,7 @@ def summarise(values: dict, seeds: list[int]) -> dict:
         ok = [r for r in runs if isinstance(r, dict)]
         row = {"seeds": len(ok), "failed": [r for r in runs if isinstance(r, str)]}
         base = [r for r in values[("baseline", case)] if isinstance(r, dict)]
-        for key in ("runaway_count", "mu_global", "mu_body", "front"):
+        for key in ("runaway_count", "mu_global", "mu_body", "front", "height"):
             x = np.array([r[key] for r in ok if r[key] is not None], float)
             b = np.array([r[key] for r in base if r[key] is not None], float)
             row[key] = float(x.mean()) if len(x) else None
@@ -116,15 +122,18 @@ def markdown(table: dict, seeds: list[int]) -> str:
              f"Written by `python -m workflows.reports.roller_hypotheses` (workflows/reports/roller_hypotheses.py): "
              f"`decks/bidisperse.in -var preset small -var init mixed` with each hypothesis's variables, seeds "
              f"{', '.join(map(str, seeds))}; mean +- standard error over seeds, and Welch's p against the baseline "
-             "of the same case. runaway: discs ending beyond the body's front; front: in large diameters beyond "
-             "the foot.", "",
-             "| hypothesis | variables | case | runaway | mu_global | mu_body | front |", "|---|---|---|---|---|---|---|"]
+             "of the same case. runaway: discs ending beyond the body's front; body front and height: the "
+             "main body's farthest reach beyond the foot and its top, in large diameters (the study's Fig. 3 "
+             "draws a compact deposit).", "",
+             "| hypothesis | variables | case | runaway | mu_global | mu_body | body front | body height |",
+             "|---|---|---|---|---|---|---|---|"]
     for key, row in table.items():
         hypothesis, case = key.split(" | ")
         variables = " ".join(f"-var {k} {v}" for k, v in HYPOTHESES[hypothesis][0].items()) or "(none)"
         failed = f" ({len(row['failed'])} failed)" if row["failed"] else ""
         lines.append(f"| {hypothesis}{failed} | `{variables}` | {case} | {cell(row, 'runaway_count', 1)} | "
-                     f"{cell(row, 'mu_global', 3)} | {cell(row, 'mu_body', 3)} | {cell(row, 'front', 1)} |")
+                     f"{cell(row, 'mu_global', 3)} | {cell(row, 'mu_body', 3)} | {cell(row, 'front', 1)} | "
+                     f"{cell(row, 'height', 1)} |")
     lines += ["", "What each tests:", ""]
     lines += [f"- **{h}**: {why}." for h, (_, why) in HYPOTHESES.items()]
     lines += ["", "Not run (each needs a new deck option):", ""]
