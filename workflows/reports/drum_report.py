@@ -91,8 +91,9 @@ def _fmt(value, digits=3):
 def markdown(summary: dict) -> str:
     preset = summary["preset"]
     lines = [BEGIN, "", "### Study 002: rotating drum, reproduction", "",
-             f"Measured by `make study002` (`decks/drum.in`, preset `{preset}`, seed 1, repose protocol "
-             "of section 3.1), analysed by `postprocess avalanches`; products in `results/002_drum/`. "
+             f"Measured by {summary.get('made_by', '`make study002`')} (`decks/drum.in`, {summary.get('model', 'clump')} "
+             f"model, preset `{preset}`, seed 1, repose protocol of section 3.1), analysed by `postprocess "
+             f"avalanches`; products in `{summary.get('products', 'results/002_drum/')}`. "
              "phi_R is the mean surface angle at rest after each avalanche of the stop-and-go cycles, "
              "phi_MS the largest 10-frame-mean angle before it; +- is the standard deviation over those "
              "avalanches.", "",
@@ -135,6 +136,13 @@ def markdown(summary: dict) -> str:
                   "header):", "", "```", *summary["bench"].strip().splitlines(), "```"]
     lines += ["", "Figures: `results/002_drum/figures/` (Fig. 3, 8, 9, 10 and 4-6 panels per run).", "", END]
     return "\n".join(lines)
+
+
+def _relative(path: Path) -> str:
+    try:
+        return str(Path(path).resolve().relative_to(PROJECT_ROOT))
+    except ValueError:
+        return str(path)
 
 
 def write_section(readme: Path, text: str) -> None:
@@ -190,7 +198,13 @@ def main(argv=None) -> int:
         print(f"drum_report: no finished runs under {args.out}", file=sys.stderr)
         return 1
     write_index(args.results / "index.csv", rows)
+    models = {analysed[s][1].get("model", "clump") for s in done}
     summary = {"preset": args.preset, "published": PUBLISHED, "findings": findings(runs),
+               "model": "/".join(sorted(models)),
+               "products": _relative(args.results) + "/",
+               "made_by": "`make study002`" if args.results == parser.get_default("results") else
+                          f"`python -m workflows.reports.drum_report --out {_relative(args.out)} "
+                          f"--results {_relative(args.results)} --preset {args.preset}`",
                "runs": {s: {k: v for k, v in p.items() if k != "avalanches"} for s, p in runs.items()}}
     bench = args.results / "bench_drum_error.txt"
     if bench.exists():
