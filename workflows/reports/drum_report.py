@@ -134,7 +134,7 @@ def markdown(summary: dict) -> str:
     if summary.get("bench"):
         lines += ["", "Speed against error (`bench/bench_drum_error.py`, its own reduced scene; see its "
                   "header):", "", "```", *summary["bench"].strip().splitlines(), "```"]
-    lines += ["", "Figures: `results/002_drum/figures/` (Fig. 3, 8, 9, 10 and 4-6 panels per run).", "", END]
+    lines += ["", f"Figures: `{summary.get('products', 'results/002_drum/')}figures/` (Fig. 3, 8, 9, 10 and 4-6 panels per run).", "", END]
     return "\n".join(lines)
 
 
