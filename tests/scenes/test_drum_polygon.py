@@ -39,7 +39,7 @@ def test_the_ring_is_forty_trapezoids_on_the_inscribed_polygon():
     assert np.hypot(*inner.T) == pytest.approx(0.5, rel=1e-14)
     for w in walls:
         face, outer = w[3] - w[0], w[2] - w[1]
-        assert np.cross(face, outer) == pytest.approx(0.0, abs=1e-15)        # parallel faces
+        assert face[0] * outer[1] - face[1] * outer[0] == pytest.approx(0.0, abs=1e-15)    # parallel faces
         assert np.linalg.norm(w[1] - w[0]) == pytest.approx(np.linalg.norm(w[2] - w[3]), rel=1e-12)  # isosceles
         assert Polygon(w).exterior.is_ccw
     ring = unary_union([Polygon(w) for w in walls]).buffer(1e-12)     # closed to round-off
