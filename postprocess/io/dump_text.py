@@ -62,7 +62,7 @@ class _ByteSource:
             import zstandard
 
             self._file = open(path, "rb")
-            self._stream = zstandard.ZstdDecompressor().stream_reader(self._file)
+            self._stream = zstandard.ZstdDecompressor().stream_reader(self._file, read_across_frames=True)
         else:
             self._stream = open(path, "rb")
 

@@ -226,3 +226,14 @@ def test_a_chunk_that_ends_inside_a_frames_last_number(tmp_path, suffix, monkeyp
         frames = list(iter_frames(path))
         assert [f.timestep for f in frames] == [0, 100]
         np.testing.assert_array_equal(frames[0]["y"], [r[3] for r in rows])
+
+
+def test_a_zstd_file_of_several_frames_is_read_to_its_end(tmp_path):
+    """Concatenated zstd frames are one stream (the zstd tool reads them so): every frame is read."""
+    rng = np.random.default_rng(3)
+    frames = random_frames(rng, nframes=5)
+    texts = [frame_text(step, [(i, 1, *row) for i, row in zip(ids, data)], columns="id type x y z")
+             for step, ids, data in frames]
+    path = tmp_path / "d.zst"
+    path.write_bytes(b"".join(zstandard.ZstdCompressor().compress(t.encode()) for t in texts))
+    assert [f.timestep for f in iter_frames(path)] == [s for s, _, _ in frames]

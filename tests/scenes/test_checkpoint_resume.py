@@ -18,6 +18,7 @@ import time
 from pathlib import Path
 
 import pytest
+import zstandard
 
 from workflows.engines.deck_runner import PROJECT_ROOT, lmp_command
 
@@ -30,10 +31,15 @@ SCENES = {
     "bidisperse": ("decks/bidisperse.in", {"checkpoint_every": 2000}, 3),
     # a split fill: stopped in the lower layer's settle, before the upper fill's discs exist
     "bidisperse_layers": ("decks/bidisperse.in", {"checkpoint_every": 2000, "init": "small_bottom"}, 2),
+    # stopped halfway up the first ramp (stage 4), whose wall spin is set every spin_dt
+    "drum_polygon": ("decks/drum.in", {"model": "polygon", "checkpoint_every": 1000}, 4),
+    "drum_clump": ("decks/drum.in", {"model": "clump", "checkpoint_every": 1000}, 4),
 }
+# the checkpoint of its stage after which a scene is killed (default the second)
+KILL_AFTER = {"drum_polygon": 1, "drum_clump": 1}
 # (scene, ranks before, ranks after) whose outputs after the checkpoint are the uninterrupted run's bytes
 EXACT = {("channel", 1, 1), ("fronts", 1, 1), ("fronts", 2, 2), ("bidisperse", 1, 1), ("bidisperse", 2, 2),
-         ("bidisperse_layers", 1, 1), ("bidisperse_layers", 2, 2)}
+         ("bidisperse_layers", 1, 1), ("bidisperse_layers", 2, 2), ("drum_polygon", 1, 1), ("drum_polygon", 2, 2)}
 
 
 def run(deck, out, variables, nprocs=1, check=True):
@@ -68,8 +74,18 @@ def run_killed(deck, out, variables, nprocs, stage, nth=2):
 
 
 def outputs(out: Path) -> dict[str, bytes]:
-    return {str(p.relative_to(out)): p.read_bytes() for p in sorted(out.rglob("*"))
-            if p.is_file() and p.relative_to(out).parts[0] != "checkpoint" and p.name not in ("log.lammps", "run.json")}
+    """Each output's bytes; a zstd dump's decompressed, under the name of the text dump that the run
+    wrote until its end (decks/drum.in), which is the name a checkpoint records."""
+    found = {}
+    for p in sorted(out.rglob("*")):
+        if not p.is_file() or p.relative_to(out).parts[0] == "checkpoint" or p.name in ("log.lammps", "run.json"):
+            continue
+        if p.suffix == ".zst":
+            found[str(p.relative_to(out).with_suffix(""))] = zstandard.ZstdDecompressor().stream_reader(
+                p.read_bytes(), read_across_frames=True).read()
+        else:
+            found[str(p.relative_to(out))] = p.read_bytes()
+    return found
 
 
 def steps_of(name: str, data: bytes) -> list[int]:
@@ -102,7 +118,7 @@ def test_killed_run_resumes_to_the_same_rows(scene, before, after, uninterrupted
     deck, variables, stage = SCENES[scene]
     whole = uninterrupted(scene, before)
     out = tmp_path / "resumed"
-    checkpoint = run_killed(deck, out, variables, before, stage)
+    checkpoint = run_killed(deck, out, variables, before, stage, KILL_AFTER.get(scene, 2))
     # a stop during a write leaves a partial restart under the temporary name, which a resume never reads
     (out / "checkpoint" / "next.restart").write_bytes(b"LammpS RestartT partial")
     run(deck, out, {**variables, "resume": 1}, after)
@@ -121,7 +137,11 @@ def test_killed_run_resumes_to_the_same_rows(scene, before, after, uninterrupted
     assert second["last_step"] == json.loads((whole / "run.json").read_text())["segments"][0]["last_step"]
     assert record["wall_s"] == pytest.approx(first["wall_s"] + second["wall_s"], abs=2e-3)
     assert sorted(p.name for p in (out / "checkpoint").glob("ckpt.*.restart")) != []
-    assert len(list((out / "checkpoint").glob("ckpt.*.restart"))) == 2
+    restarts = sorted(p.name for p in (out / "checkpoint").glob("ckpt.*.restart"))
+    assert len(restarts) == 2
+    # the files fixes write beside a restart (fix rigid/small's bodies) go and come with it
+    companions = sorted(p.name for p in (out / "checkpoint").glob("ckpt.*.restart.*"))
+    assert companions == ([f"{r}.rigid" for r in restarts] if scene == "drum_clump" else [])
 
 
 def test_resume_on_another_rank_count_keeps_the_rows(uninterrupted, tmp_path):

@@ -5,7 +5,7 @@
 
 Each deck runs serially at ``preset tiny`` with fixed variables; every output
 file except the run records (``log.lammps``, ``run.json``: wall times,
-revisions) and images is hashed (SHA-256). Two fingerprints are equal when a
+revisions) and images is hashed (SHA-256; a zstd file's content, decompressed). Two fingerprints are equal when a
 change leaves force files, dumps and result.json bit for bit the same.
 ``--var`` adds a variable to every deck's, e.g. ``--var accel=off`` for the
 stock styles instead of their /opt twins (decks/include/accel.in).
@@ -44,9 +44,21 @@ DECKS = [
     ("incline", "decks/validation/incline.in", {"theta": 30.0}),
     ("plate_heap", "decks/validation/plate_heap.in", {}),
     ("rp_pair", "decks/validation/rp_pair.in", {}),
+    ("drum_polygon", "decks/drum.in", {"model": "polygon"}),
+    ("drum_clump", "decks/drum.in", {"model": "clump"}),
 ]
 SKIPPED = {"log.lammps", "run.json"}
 EQUIVALENCES = Path(__file__).resolve().parents[2] / "results" / "equivalent_inputs.json"
+
+
+def _content(path: Path) -> bytes:
+    """A file's bytes; a zstd file's decompressed (the same dump may be compressed by another writer)."""
+    if path.suffix == ".zst":
+        import zstandard
+
+        with open(path, "rb") as fh:
+            return zstandard.ZstdDecompressor().stream_reader(fh, read_across_frames=True).read()
+    return path.read_bytes()
 
 
 def fingerprint(work: Path, extra: dict | None = None) -> dict:
@@ -55,7 +67,7 @@ def fingerprint(work: Path, extra: dict | None = None) -> dict:
         out = work / name
         run_deck(deck, out, {**variables, **(extra or {})})
         # (checkpoint/: the restart record, decks/include/checkpoint.in, not an output)
-        prints[name] = {str(p.relative_to(out)): hashlib.sha256(p.read_bytes()).hexdigest()
+        prints[name] = {str(p.relative_to(out)): hashlib.sha256(_content(p)).hexdigest()
                         for p in sorted(out.rglob("*"))
                         if p.is_file() and p.name not in SKIPPED and p.suffix not in (".jpg", ".png")
                         and p.relative_to(out).parts[0] != "checkpoint"}

@@ -16,7 +16,7 @@ when the run is already finished. ``variables``, at each stage, records the
 index-style variables set by then (the command line's and the deck's
 defaults), and refuses, in a resumed segment, any that differs from the value
 an earlier segment ran with, naming it. ``seal`` renames the restart LAMMPS has
-just written (``next.restart``) to its final name, so that a stop during the
+just written (``next.restart``, and the files fixes wrote beside it) to its final name, so that a stop during the
 write leaves no file that a resume would read, records the size of every
 output file at that step, and keeps the last two checkpoints. ``continue``
 cuts each recorded output back to its size at the checkpoint and removes the
@@ -254,11 +254,15 @@ def seal(out: Path, stage: int, step: int, end: int, done: int, wall_s: float) -
         raise CheckpointError(f"seal: no {_index_path(out)}; the deck did not run checkpoint open")
     seq = index["checkpoints"][-1]["seq"] + 1 if index["checkpoints"] else 1
     name = f"ckpt.{seq}.restart"
+    # (with the restart, the files a fix writes beside it: fix rigid/small's bodies, next.restart.rigid)
+    for companion in sorted(folder.glob("next.restart.*")):
+        os.replace(companion, folder / (name + companion.name[len("next.restart"):]))
     os.replace(folder / "next.restart", folder / name)
     index["checkpoints"].append({"seq": seq, "file": name, "stage": stage, "step": step, "end": end, "done": done,
                                  "outputs": _tidied_outputs(out), "sealed": time.time()})
     for old in index["checkpoints"][:-KEEP]:
-        (folder / old["file"]).unlink(missing_ok=True)
+        for path in [folder / old["file"], *folder.glob(old["file"] + ".*")]:
+            path.unlink(missing_ok=True)
     index["checkpoints"] = index["checkpoints"][-KEEP:]
     index["segments"][-1].update(last_step=step, wall_s=round(wall_s, 3))
     _save_index(out, index)
