@@ -57,6 +57,10 @@ def test_tiny_bidisperse_runs_and_flows(out, nprocs):
     ({"contact": "hertz"}, "bidisperse: -var contact must be walton_braun or hooke, got hertz"),
     ({"area": 0}, "bidisperse: area, travel and box_len must be > 0"),
     ({"kL": -1}, "bidisperse: kL, dt_factor and t_end must be > 0"),
+    ({"mu_wall": -0.1}, "bidisperse: -var mu_wall must be >= 0, got -0.1"),
+    ({"e_wall": 0.1}, "bidisperse: -var e_wall must be in [0.2, 1] (the time step is sized for e = 0.2), got 0.1"),
+    ({"roll_mu": -1}, "bidisperse: -var roll_mu must be >= 0, got -1"),
+    ({"roll_mu": 0.05}, "bidisperse: -var roll_mu needs -var contact hooke (gran/walton-braun has no rolling"),
     ({"box_len": 1}, "discs fit in the fill box; raise box_len"),
 ])
 def test_bad_input_stops_before_any_run(refused, variables, message):

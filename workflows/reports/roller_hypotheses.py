@@ -15,13 +15,15 @@ and OUT/hypotheses_provenance.json. Finished runs in --work are analysed
 again without rerunning.
 
 The hypotheses here are those the deck's variables reach. Those that need a
-new deck option (a foot arc, the wall's own friction and restitution, the
-gate's lifting, rolling resistance) are listed in hypotheses.md as not run.
+wall the deck cannot build (a foot arc, a gate lifted) are listed in
+hypotheses.md as not run. With --only, the rows of the hypotheses not run
+again are kept from the last hypotheses.json (with the commit they ran at).
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import math
 import sys
 from concurrent.futures import ThreadPoolExecutor
@@ -46,14 +48,28 @@ HYPOTHESES = {
     "longer settle": ({"settle_ke": 1e-8, "settle_max": 400}, "the settling before release: E_k below 1e-8 of "
                                                              "E_p, not 1e-6"),
     "mu 0.7 (diagnostic)": ({"mu": 0.7}, "friction above the study's 0.5, discs and walls: a diagnostic"),
+    "walls mu 0.25": ({"mu_wall": 0.25}, "the wall contact: the bed, back and gate with half the discs' friction"),
+    "walls mu 1.0": ({"mu_wall": 1.0}, "the wall contact: the bed, back and gate with twice the discs' friction"),
+    "walls e 0.5": ({"e_wall": 0.5}, "the wall contact: a restitution of 0.5 against the walls, not 0.2"),
+    "rolling mu_R 0.01 (diagnostic)": ({"contact": "hooke", "roll_mu": 0.01},
+                                       "rolling resistance (the study names none), pair granular's sds torque "
+                                       "with mu_R 0.01 on the hooke contact: a diagnostic"),
+    "rolling mu_R 0.05 (diagnostic)": ({"contact": "hooke", "roll_mu": 0.05}, "as above, mu_R 0.05"),
+    "rolling mu_R 0.2 (diagnostic)": ({"contact": "hooke", "roll_mu": 0.2}, "as above, mu_R 0.2"),
 }
+# the row a hypothesis is compared with, where it is not the baseline: rolling resistance exists only on
+# the hooke contact, so it is measured against the hooke contact without it
+AGAINST = {h: "hooke contact" for h in HYPOTHESES if h.startswith("rolling")}
 NOT_RUN = {
-    "the foot's transition arc": "the deck's foot is a sharp corner; an arc of a few d_l needs a new region",
-    "the walls' own friction and restitution": "the deck gives discs and walls one mu and one e (Table 1)",
-    "the gate lifted, not removed at once": "the deck removes the gate in one step",
-    "rolling resistance": "pair gran/walton-braun has none; a diagnostic needs a rolling torque in the style",
+    "the foot's transition arc": "the deck's walls are fix wall/walton-braun's infinite planes, whose meeting "
+                                 "is the sharp foot; an arc of a few d_l needs a curved, bounded wall piece",
+    "the gate lifted, not removed at once": "the gate is an infinite plane, removed in one step; a gate whose "
+                                            "lower edge rises needs a bounded wall piece",
 }
 RUN = {"preset": "small", "init": "mixed"}
+# the commit of the first table's runs (results/003_bidisperse/rollers/hypotheses_provenance.json then),
+# for its rows that carry none
+EARLIER_COMMIT = "826550c"
 
 
 def folder(work: Path, hypothesis: str, case: str, seed: int) -> Path:
@@ -95,7 +111,8 @@ def summarise(values: dict, seeds: list[int]) -> dict:
     for (hypothesis, case), runs in values.items():
         ok = [r for r in runs if isinstance(r, dict)]
         row = {"seeds": len(ok), "failed": [r for r in runs if isinstance(r, str)]}
-        base = [r for r in values[("baseline", case)] if isinstance(r, dict)]
+        against = AGAINST.get(hypothesis, "baseline")
+        base = [r for r in values.get((against, case), []) if isinstance(r, dict)]
         for key in ("runaway_count", "mu_global", "mu_body", "front", "height"):
             x = np.array([r[key] for r in ok if r[key] is not None], float)
             b = np.array([r[key] for r in base if r[key] is not None], float)
@@ -103,6 +120,8 @@ def summarise(values: dict, seeds: list[int]) -> dict:
             row[key + "_se"] = float(x.std(ddof=1) / math.sqrt(len(x))) if len(x) > 1 else None
             if hypothesis != "baseline" and len(x) > 1 and len(b) > 1:
                 row[key + "_p"] = float(stats.ttest_ind(x, b, equal_var=False).pvalue)
+        row["against"] = against if hypothesis != "baseline" else None
+        row["runs"] = runs
         table[f"{hypothesis} | {case}"] = row
     return table
 
@@ -122,7 +141,8 @@ def markdown(table: dict, seeds: list[int]) -> str:
              f"Written by `python -m workflows.reports.roller_hypotheses` (workflows/reports/roller_hypotheses.py): "
              f"`decks/bidisperse.in -var preset small -var init mixed` with each hypothesis's variables, seeds "
              f"{', '.join(map(str, seeds))}; mean +- standard error over seeds, and Welch's p against the baseline "
-             "of the same case. runaway: discs ending beyond the body's front; body front and height: the "
+             "of the same case (the rolling-resistance rows: against the hooke contact). The commit each row "
+             "ran at is in hypotheses.json (`commit`). runaway: discs ending beyond the body's front; body front and height: the "
              "main body's farthest reach beyond the foot and its top, in large diameters (the study's Fig. 3 "
              "draws a compact deposit).", "",
              "| hypothesis | variables | case | runaway | mu_global | mu_body | body front | body height |",
@@ -141,6 +161,26 @@ def markdown(table: dict, seeds: list[int]) -> str:
     return "\n".join(lines) + "\n"
 
 
+def _earlier_rows(path: Path, chosen: list[str], seeds: list[int]) -> dict:
+    """The rows of an earlier hypotheses.json for the hypotheses not chosen now (same seeds only)."""
+    try:
+        earlier = json.loads(path.read_text())
+    except FileNotFoundError:
+        return {}
+    if earlier.get("seeds") != seeds:
+        return {}
+    rows = {}
+    for key, row in earlier["table"].items():
+        if key.split(" | ")[0] not in chosen and key.split(" | ")[0] in HYPOTHESES:
+            rows[key] = {"commit": EARLIER_COMMIT, **row}
+    return rows
+
+
+def _row_order(keys: set[str]) -> list[str]:
+    """Rows in the order of HYPOTHESES and CASES."""
+    return [f"{h} | {c}" for h in HYPOTHESES for c in CASES if f"{h} | {c}" in keys]
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(prog="python -m workflows.reports.roller_hypotheses",
                                      description=__doc__.splitlines()[0])
@@ -150,7 +190,8 @@ def main(argv=None) -> int:
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--only", nargs="+", choices=sorted(HYPOTHESES), help="run these hypotheses (and the baseline)")
     args = parser.parse_args(argv)
-    chosen = ["baseline"] + [h for h in HYPOTHESES if h != "baseline" and (not args.only or h in args.only)]
+    chosen = [h for h in HYPOTHESES if h == "baseline" or not args.only or h in args.only
+              or any(AGAINST.get(o) == h for o in args.only)]
     keys = [(h, c, s) for h in chosen for c in CASES for s in args.seeds]
     with ThreadPoolExecutor(args.jobs) as pool:
         results = list(pool.map(lambda k: one(args.work, *k), keys))
@@ -160,10 +201,18 @@ def main(argv=None) -> int:
     table = summarise(values, args.seeds)
     from workflows.sweeps.provenance import record
 
+    made = record()
+    for row in table.values():
+        row["commit"] = made["written_at_commit"] + ("+dirty" if made["tree_dirty"] else "")
+    # rows of hypotheses not run this time are kept from the last table, with the commit they ran at
+    kept = _earlier_rows(args.out / "hypotheses.json", chosen, args.seeds)
+    table = {k: (table.get(k) or kept[k]) for k in _row_order(set(table) | set(kept))}
     args.out.mkdir(parents=True, exist_ok=True)
     write_json(args.out / "hypotheses.json", {"seeds": args.seeds, "cases": CASES,
-                                              "hypotheses": {h: HYPOTHESES[h][0] for h in chosen}, "table": table})
-    write_json(args.out / "hypotheses_provenance.json", record())
+                                              "hypotheses": {h: HYPOTHESES[h][0] for h in HYPOTHESES
+                                                             if any(k.startswith(h + " | ") for k in table)},
+                                              "table": table})
+    write_json(args.out / "hypotheses_provenance.json", made)
     write_atomic(args.out / "hypotheses.md", markdown(table, args.seeds).encode())
     print(markdown(table, args.seeds))
     return 0
