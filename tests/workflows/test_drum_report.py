@@ -37,3 +37,24 @@ def test_report_writes_products_index_figures_and_its_section(tmp_path):
     # a second report replaces the section instead of adding one
     assert drum_report.main(argv) == 0
     assert readme.read_text() == text
+
+
+def test_runs_of_several_seeds_are_products_of_their_own_and_summed_over_seeds(tmp_path):
+    folders = [tmp_path / "seed1", tmp_path / "seed2"]
+    for seed, out in zip((1, 2), folders):
+        run_deck("decks/drum.in", out / "tiny_convex", {"shapes": "convex", "seed": seed})
+    results, readme = tmp_path / "results", tmp_path / "README.md"
+    readme.write_text("# Scenes\n")
+    argv = ["--out", *map(str, folders), "--results", str(results), "--readme", str(readme), "--preset", "tiny"]
+    assert drum_report.main(argv) == 0
+    one, two = (json.loads((results / "tiny" / name).read_text()) for name in ("convex.json", "convex_seed2.json"))
+    assert (one["run"]["variables"]["seed"], two["run"]["variables"]["seed"]) == ("1", "2")
+    summary = json.loads((results / "summary.json").read_text())
+    assert summary["seeds"]["convex"]["seeds"] == [1, 2]
+    assert summary["seeds"]["convex"]["angle_of_repose"] == [one["angle_of_repose"], two["angle_of_repose"]]
+    assert summary["runs"]["convex"]["angle_of_repose"] == one["angle_of_repose"]    # the lowest seed's
+    assert [r["seed"] for r in csv.DictReader((results / "index.csv").open())] == ["1", "2"]
+    assert "| convex | 1, 2 |" in readme.read_text()
+    # the same seed twice is refused
+    assert drum_report.main(["--out", str(folders[0]), str(folders[0]), "--results", str(results),
+                             "--readme", str(readme), "--preset", "tiny"]) == 2

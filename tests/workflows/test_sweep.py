@@ -378,7 +378,9 @@ def test_max_wall_s_sweeps_stop_and_the_next_one_carries_on(tmp_path, monkeypatc
     out = tmp_path / "out"
     assert main([str(spec), "--out", str(out), "--max-wall-s", "9"]) == 1
     assert {r["status"] for r in index(out)} == {"missing"}
-    for _ in range(30):
+    # (each sweep moves the runs on by what its seconds allow: fewer steps on a loaded machine, so the
+    # number of sweeps is bounded well above the 3-6 an idle one needs)
+    for _ in range(120):
         if main([str(spec), "--out", str(out), "--max-wall-s", "9"]) == 0:
             break
     rows = index(out)

@@ -35,7 +35,9 @@ def rule_in_words(claim: dict) -> str:
         part, measure = MEASURES[claim["measure"]]
         return f"qualitative measure on the summary's {part} runs: {measure.__doc__.strip()}"
     if claim.get("measure") == "drum_angle":
-        return "one drum run; its avalanches are not independent seeds"
+        return (f"value rule on the seeds' run angles where n >= {v.MIN_SEEDS} (agrees when |mean - "
+                f"{claim['published']}| <= 2 sqrt(SE^2 + {claim.get('published_sd', 0.0)}^2)); with fewer, one "
+                "drum run, whose avalanches are not independent seeds")
     if kind == "value":
         return (f"value: agrees when |mean - {claim['published']}| <= 2 sqrt(SE^2 + "
                 f"{claim.get('published_sd', 0.0)}^2); not resolved when 2 SE > "

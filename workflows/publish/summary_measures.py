@@ -133,9 +133,14 @@ MEASURES = {"single_head": ("circular", single_head), "vortex_pair": ("circular"
 
 
 def drum_angle(claim: dict, summary: dict):
-    """One drum run's angle (study 002): its avalanches are not independent seeds, so the run
-    counts as one seed; the sd over its avalanches is shown."""
-    run = summary.get("runs", {}).get(claim["select"]["shapes"])
+    """A drum angle (study 002): with runs of 3 seeds or more, the value rule on the seeds' run angles;
+    else one run, whose avalanches are not independent seeds (the sd over them is shown)."""
+    shape = claim["select"]["shapes"]
+    seeds = [a for a in summary.get("seeds", {}).get(shape, {}).get(claim["key"], []) if a is not None]
+    if len(seeds) >= v.MIN_SEEDS:
+        return v.value(seeds, claim["published"], claim.get("published_sd", 0.0),
+                       claim["resolution_relative"] * abs(claim["published"]))
+    run = summary.get("runs", {}).get(shape)
     if not run or run.get(claim["key"]) is None:
         return v.Judgement(v.NOT_RUN)
     return v.Judgement(v.SINGLE_RUN, round(run[claim["key"]], 2), 1,

@@ -1,17 +1,20 @@
 """Study 002's report: analyse the drum runs into results/002_drum/, draw the figures, and
 write docs/study_002.md's generated section from those products.
 
-    python -m workflows.reports.drum_report [--out out/drum] [--results results/002_drum] [--preset small]
+    python -m workflows.reports.drum_report [--out out/drum [OUT2 ...]] [--results results/002_drum] [--preset small]
 
 Inputs: the repose-protocol runs ``<out>/<preset>_<shapes>/`` of decks/drum.in
-(``make study002``). Each is analysed by postprocess avalanches with the
-run's drum radius, its energy log (the drum's omega per frame) and its
-stages (avalanches counted from the first stop-and-go cycle). Products:
-``<results>/<preset>/<shapes>.json`` (scalars, the avalanche table, the run's
-variables, wall time and revision; no per-frame series), ``index.csv`` (one
-row per run), ``provenance.json``, ``figures/<shapes>_<preset>.png`` and ``summary.json`` (the
-angles, the study's qualitative findings as measured, and the speed-against-
-error table when bench/bench_drum_error.py has written it).
+(``make study002``); several --out folders hold runs of other seeds (each
+run's seed is its run.json's). Each is analysed by postprocess avalanches
+with the run's drum radius, its energy log (the drum's omega per frame) and
+its stages (avalanches counted from the first stop-and-go cycle). Products:
+``<results>/<preset>/<shapes>.json`` for seed 1 and ``<shapes>_seed<k>.json``
+for seed k (scalars, the avalanche table, the run's variables, wall time and
+revision; no per-frame series), ``index.csv`` (one row per run),
+``provenance.json``, ``figures/<shapes>_<preset>[_seed<k>].png`` and
+``summary.json`` (the lowest seed's angles per set under ``runs``, every
+seed's under ``seeds``, the study's qualitative findings as measured, and
+the speed-against-error table when bench/bench_drum_error.py has written it).
 """
 
 from __future__ import annotations
@@ -92,7 +95,7 @@ def markdown(summary: dict) -> str:
     preset = summary["preset"]
     lines = [BEGIN, "", "### Study 002: rotating drum, reproduction", "",
              f"Measured by {summary.get('made_by', '`make study002`')} (`decks/drum.in`, {summary.get('model', 'clump')} "
-             f"model, preset `{preset}`, seed 1, repose protocol of section 3.1), analysed by `postprocess "
+             f"model, preset `{preset}`, the lowest seed run of each set, repose protocol of section 3.1), analysed by `postprocess "
              f"avalanches`; products in `{summary.get('products', 'results/002_drum/')}`. "
              "phi_R is the mean surface angle at rest after each avalanche of the stop-and-go cycles, "
              "phi_MS the largest 10-frame-mean angle before it; +- is the standard deviation over those "
@@ -112,6 +115,24 @@ def markdown(summary: dict) -> str:
                      f"{p['n_avalanches']} | {_fmt(p['bulk_slide_share'], 2)} | "
                      f"{_fmt((p.get('run') or {}).get('wall_s'), 3)} s |")
     f = summary.get("findings", {})
+    over = {shape: summary["seeds"][shape] for shape in SHAPES if len(summary.get("seeds", {}).get(shape, {})
+                                                                       .get("seeds", [])) > 1}
+    if over:
+        lines += ["", "Over seeds (mean +- standard error of the seeds' run angles; n seeds):", "",
+                  "| particles | seeds | phi_R ours | phi_R study | phi_MS ours | phi_MS study |", "|---|---|---|---|---|---|"]
+        for shape, entry in over.items():
+            pub = PUBLISHED[shape]
+            cells = []
+            for key in ("angle_of_repose", "angle_of_marginal_stability"):
+                x = [a for a in entry[key] if a is not None]
+                if not x:
+                    cells.append("-")
+                    continue
+                mean = sum(x) / len(x)
+                se = math.sqrt(sum((a - mean) ** 2 for a in x) / (len(x) - 1) / len(x)) if len(x) > 1 else None
+                cells.append(f"{_fmt(mean)} +- {_fmt(se, 2)} ({len(x)})")
+            lines.append(f"| {shape} | {', '.join(map(str, entry['seeds']))} | {cells[0]} | {pub['phi_R']} | "
+                         f"{cells[1]} | {pub['phi_MS']} +- {pub['phi_MS_sd']} |")
     lines += ["", "The study's findings, as measured (differences in units of the two runs' combined "
               "avalanche-to-avalanche standard deviation):", ""]
     if "round_below_nonround_repose" in f:
@@ -160,52 +181,71 @@ def write_index(path: Path, rows: list[dict]) -> None:
 
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(prog="python -m workflows.reports.drum_report", description=__doc__.splitlines()[0])
-    parser.add_argument("--out", type=Path, default=PROJECT_ROOT / "out" / "drum")
+    parser.add_argument("--out", type=Path, nargs="+", default=[PROJECT_ROOT / "out" / "drum"],
+                        help="folders of <preset>_<shapes>/ runs, one per seed")
     parser.add_argument("--results", type=Path, default=PROJECT_ROOT / "results" / "002_drum")
     parser.add_argument("--readme", type=Path, default=PROJECT_ROOT / "docs" / "study_002.md")
     parser.add_argument("--preset", default="small", choices=["tiny", "small", "paper"])
     parser.add_argument("--revision", help="the commit whose decks made the runs, where run.json's "
                                            "git_revision (the launcher's checkout) is not it")
     args = parser.parse_args(argv)
-    runs, rows = {}, []
-    done = [s for s in SHAPES if (args.out / f"{args.preset}_{s}" / "run.json").is_file()]
-    for s in SHAPES:
-        if s not in done:
-            print(f"drum_report: {args.out / f'{args.preset}_{s}'}: not finished, left out", file=sys.stderr)
+    found = []    # (shape, seed, folder)
+    for out in args.out:
+        for s in SHAPES:
+            folder = out / f"{args.preset}_{s}"
+            if not (folder / "run.json").is_file():
+                print(f"drum_report: {folder}: not finished, left out", file=sys.stderr)
+                continue
+            variables = json.loads((folder / "run.json").read_text()).get("variables") or {}
+            found.append((s, int(float(variables.get("seed", 1))), folder))
+    seen = {}
+    for s, seed, folder in found:
+        if (s, seed) in seen:
+            print(f"drum_report: {folder} and {seen[s, seed]} are both {s}, seed {seed}", file=sys.stderr)
+            return 2
+        seen[s, seed] = folder
+    found.sort(key=lambda item: (SHAPES.index(item[0]), item[1]))
     # one process per run: each analysis reads ~10,000 frames
-    with ProcessPoolExecutor(max_workers=max(1, min(len(done), os.cpu_count() or 1))) as pool:
-        analysed = dict(zip(done, pool.map(analyse, [args.out / f"{args.preset}_{s}" for s in done])))
-    for shape in done:
-        run = args.out / f"{args.preset}_{shape}"
-        analysis, facts = analysed[shape]
+    with ProcessPoolExecutor(max_workers=max(1, min(len(found), os.cpu_count() or 1))) as pool:
+        analysed = list(pool.map(analyse, [folder for _, _, folder in found]))
+    runs, seeds, rows, models = {}, {}, [], set()
+    for (shape, seed, run), (analysis, facts) in zip(found, analysed):
         record = json.loads((run / "run.json").read_text())
         if args.revision:
             record = {**record, "git_revision": args.revision}
         p = product(analysis, facts, record)
-        runs[shape] = p
+        runs.setdefault(shape, p)    # the lowest seed's
+        entry = seeds.setdefault(shape, {"seeds": [], "angle_of_repose": [], "angle_of_marginal_stability": [],
+                                         "n_avalanches": [], "runs": []})
+        entry["seeds"].append(seed)
+        for key in ("angle_of_repose", "angle_of_marginal_stability", "n_avalanches"):
+            entry[key].append(p.get(key))
+        entry["runs"].append(str(run))
+        models.add(facts.get("model", "clump"))
+        suffix = "" if seed == 1 else f"_seed{seed}"
         (args.results / args.preset).mkdir(parents=True, exist_ok=True)
         (args.results / "figures").mkdir(parents=True, exist_ok=True)
-        write_json(args.results / args.preset / f"{shape}.json", p, sort_keys=True)
-        drum_avalanches_plot(analysis.results, args.results / "figures" / f"{shape}_{args.preset}.png",
+        write_json(args.results / args.preset / f"{shape}{suffix}.json", p, sort_keys=True)
+        drum_avalanches_plot(analysis.results, args.results / "figures" / f"{shape}_{args.preset}{suffix}.png",
                              read_energy(run / "energy.txt"))
         rows.append({**{k: p.get(k) for k in INDEX_COLUMNS}, "shapes": shape, "preset": args.preset,
-                     "seed": (record.get("variables") or {}).get("seed", 1), "status": "ok",
+                     "seed": seed, "status": "ok",
                      # (the polygon model has no discs: its count of convex parts stands there)
                      "wall_s": record.get("wall_s"), "grain_discs": facts.get("grain_discs", facts.get("parts"))})
-        print(f"{shape}: phi_R {_fmt(p['angle_of_repose'])}, phi_MS {_fmt(p['angle_of_marginal_stability'])}, "
-              f"{p['n_avalanches']} avalanches")
+        print(f"{shape}, seed {seed}: phi_R {_fmt(p['angle_of_repose'])}, "
+              f"phi_MS {_fmt(p['angle_of_marginal_stability'])}, {p['n_avalanches']} avalanches")
     if not runs:
         print(f"drum_report: no finished runs under {args.out}", file=sys.stderr)
         return 1
     write_index(args.results / "index.csv", rows)
-    models = {analysed[s][1].get("model", "clump") for s in done}
     summary = {"preset": args.preset, "published": PUBLISHED, "findings": findings(runs),
                "model": "/".join(sorted(models)),
                "products": _relative(args.results) + "/",
                "made_by": "`make study002`" if args.results == parser.get_default("results") else
-                          f"`python -m workflows.reports.drum_report --out {_relative(args.out)} "
+                          f"`python -m workflows.reports.drum_report --out {' '.join(_relative(o) for o in args.out)} "
                           f"--results {_relative(args.results)} --preset {args.preset}`",
-               "runs": {s: {k: v for k, v in p.items() if k != "avalanches"} for s, p in runs.items()}}
+               "runs": {s: {k: v for k, v in p.items() if k != "avalanches"} for s, p in runs.items()},
+               "seeds": seeds}
     bench = args.results / "bench_drum_error.txt"
     if bench.exists():
         summary["bench"] = bench.read_text()
@@ -213,8 +253,8 @@ def main(argv=None) -> int:
     # how the products were made: the command, commit, machine, date and the inputs' blobs
     from workflows.sweeps.provenance import record
 
-    write_json(args.results / "provenance.json", {**record(), "runs": {s: str(args.out / f"{args.preset}_{s}")
-                                                                      for s in runs}})
+    write_json(args.results / "provenance.json", {**record(), "runs": {f"{s}, seed {seed}": str(folder)
+                                                                      for s, seed, folder in found}})
     write_section(args.readme, markdown(summary))
     return 0
 
