@@ -31,6 +31,10 @@ SHIPPED = {
     "003-table2-paper-mixed-02": "differs",
     "003-table2-paper-bottom-02": "differs",
     "003-table2-paper-top-02": "differs",
+    "003-table2-init-005": "contrary",
+    "003-table2-init-02": "not resolved",
+    "003-table2-paper-init-005": "contrary",
+    "003-table2-paper-init-02": "contrary",
     "003-fig11-ratio15-flat": "contrary",
     "003-fig11-ratio15-flat-body": "reproduced",
     "003-fig11-ratio2-flat": "contrary",
@@ -155,3 +159,34 @@ def test_the_shipped_claims_load_and_cite():
     claims = load_claims(PROJECT_ROOT / "workflows" / "published.toml")
     assert len({c["id"] for c in claims}) == len(claims) >= 14
     assert all(c["citation"].startswith("study ") and c["command"] for c in claims)
+
+
+def test_a_drum_angle_of_three_seeds_takes_the_value_rule():
+    from workflows.publish import verdicts as v
+    from workflows.publish.summary_measures import drum_angle
+
+    claim = {"select": {"shapes": "convex"}, "key": "angle_of_marginal_stability", "published": 41.38,
+             "published_sd": 1.9, "resolution_relative": 0.10}
+    run = {"angle_of_marginal_stability": 37.3, "angle_of_marginal_stability_std": 2.4, "n_avalanches": 7}
+    assert drum_angle(claim, {"runs": {"convex": run}}).verdict == v.SINGLE_RUN
+    near = {"runs": {"convex": run}, "seeds": {"convex": {"angle_of_marginal_stability": [40.0, 41.0, 42.0]}}}
+    judged = drum_angle(claim, near)
+    assert (judged.verdict, judged.n_seeds, judged.measured) == (v.AGREES, 3, 41.0)
+    far = {"runs": {"convex": run}, "seeds": {"convex": {"angle_of_marginal_stability": [35.0, 36.0, 37.0]}}}
+    assert drum_angle(claim, far).verdict == v.DIFFERS    # |36 - 41.38| > 2 sqrt(0.58^2 + 1.9^2)
+
+
+def test_a_flat_claim_over_named_levels_takes_its_band_from_the_lowest_group(tmp_path):
+    from workflows.publish import verdicts as v
+    from workflows.publish.scorecard_groups import judge
+
+    index = tmp_path / "index.csv"
+    means = {"mixed": 0.40, "small_bottom": 0.31, "small_top": 0.39}
+    index.write_text("key,init,vs,mu_global,status\n" + "".join(
+        f"k{name}{k},{name},0.05,{mu + 0.001 * k},ok\n" for name, mu in means.items() for k in range(3)))
+    claim = {"id": "t", "kind": "effect", "shape": "flat", "along": "init", "select": {"vs": 0.05},
+             "key": "mu_global", "band_relative": 0.10}
+    judged = judge(claim, index)
+    assert judged.verdict == v.CONTRARY and judged.measured["band"] == pytest.approx(0.1 * 0.311)
+    assert list(judged.measured["mean"]) == ["mixed", "small_bottom", "small_top"]
+    assert judge({**claim, "band_relative": 0.5}, index).verdict == v.REPRODUCED    # 0.09 + 2 SE < 0.156

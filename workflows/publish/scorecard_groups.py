@@ -41,10 +41,19 @@ def label(select: dict) -> str:
     return ", ".join(f"{k} {x}" for k, x in select.items())
 
 
-def series(claim: dict, rows: list[dict]) -> dict[float, v.Group]:
-    """The groups of each level of ``along`` among the rows ``select`` picks."""
+def _level(text: str) -> float | str:
+    try:
+        return float(text)
+    except ValueError:
+        return text
+
+
+def series(claim: dict, rows: list[dict]) -> dict[float | str, v.Group]:
+    """The groups of each level of ``along`` among the rows ``select`` picks: numbers in order, or
+    names (Table 2's initial configurations) in alphabetical order."""
     along, select = claim["along"], claim.get("select", {})
-    levels = sorted({float(r[along]) for r in rows if all(_same(r.get(k), x) for k, x in select.items())})
+    found = {_level(r[along]) for r in rows if all(_same(r.get(k), x) for k, x in select.items())}
+    levels = sorted(found, key=lambda x: (isinstance(x, str), x)) if found else []
     return {x: v.Group(values(rows, {**select, along: x}, claim)) for x in levels}
 
 
@@ -61,8 +70,13 @@ def judge(claim: dict, path: Path) -> v.Judgement:
         groups = series(claim, rows)
         if len(groups) < 2:
             return v.Judgement(v.NOT_RUN)
-        levels = sorted(groups)
-        lower_end = min(groups[levels[0]].mean, groups[levels[-1]].mean)
+        levels = list(groups)
+        # the band: of the lower end of a numeric series (the monodisperse ends), of the lowest group
+        # where the levels are names
+        if any(isinstance(x, str) for x in levels):
+            lower_end = min(g.mean for g in groups.values())
+        else:
+            lower_end = min(groups[levels[0]].mean, groups[levels[-1]].mean)
         return v.flat(groups, claim["band_relative"] * abs(lower_end))
     a, b = v.Group(values(rows, claim["a"], claim)), v.Group(values(rows, claim["b"], claim))
     if kind == "effect":

@@ -131,7 +131,7 @@ def minimum(groups: dict[float, Group]) -> Judgement:
     levels = sorted(groups)
     if len(levels) < 3:
         return Judgement(NOT_RUN)
-    means = {f"{x:g}": _round(g.mean) for x, g in groups.items()}
+    means = {(x if isinstance(x, str) else f"{x:g}"): _round(g.mean) for x, g in groups.items()}
     n = min(g.n for g in groups.values())
     interior = min(levels[1:-1], key=lambda x: groups[x].mean)
     shown = {"mean": means, "lowest interior": f"{interior:g}"}
@@ -152,11 +152,11 @@ def minimum(groups: dict[float, Group]) -> Judgement:
     return Judgement(verdict, shown, n, _round(se), float(f"{max(ps):.3g}"))
 
 
-def flat(groups: dict[float, Group], band: float) -> Judgement:
+def flat(groups: dict[float | str, Group], band: float) -> Judgement:
     """Nearly constant: the range of the group means within ``band`` (the value's units)."""
     if len(groups) < 2:
         return Judgement(NOT_RUN)
-    means = {f"{x:g}": _round(g.mean) for x, g in groups.items()}
+    means = {(x if isinstance(x, str) else f"{x:g}"): _round(g.mean) for x, g in groups.items()}
     n = min(g.n for g in groups.values())
     hi = max(groups.values(), key=lambda g: g.mean)
     lo = min(groups.values(), key=lambda g: g.mean)
