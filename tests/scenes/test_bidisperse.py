@@ -61,6 +61,8 @@ def test_tiny_bidisperse_runs_and_flows(out, nprocs):
     ({"e_wall": 0.1}, "bidisperse: -var e_wall must be in [0.2, 1] (the time step is sized for e = 0.2), got 0.1"),
     ({"roll_mu": -1}, "bidisperse: -var roll_mu must be >= 0, got -1"),
     ({"roll_mu": 0.05}, "bidisperse: -var roll_mu needs -var contact hooke (gran/walton-braun has no rolling"),
+    ({"foot_arc": -1}, "bidisperse: -var foot_arc and gate_lift must be >= 0, got -1 and 0"),
+    ({"gate_lift": 1, "contact": "hooke"}, "bidisperse: -var foot_arc and gate_lift need -var contact walton_braun"),
     ({"box_len": 1}, "discs fit in the fill box; raise box_len"),
 ])
 def test_bad_input_stops_before_any_run(refused, variables, message):

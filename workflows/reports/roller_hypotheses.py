@@ -14,9 +14,8 @@ OUT/hypotheses.json, OUT/hypotheses.md (one row per hypothesis and case)
 and OUT/hypotheses_provenance.json. Finished runs in --work are analysed
 again without rerunning.
 
-The hypotheses here are those the deck's variables reach. Those that need a
-wall the deck cannot build (a foot arc, a gate lifted) are listed in
-hypotheses.md as not run. With --only, the rows of the hypotheses not run
+The hypotheses here are those the deck's variables reach (every one issue
+37 names). With --only, the rows of the hypotheses not run
 again are kept from the last hypotheses.json (with the commit they ran at).
 """
 
@@ -56,16 +55,19 @@ HYPOTHESES = {
                                        "with mu_R 0.01 on the hooke contact: a diagnostic"),
     "rolling mu_R 0.05 (diagnostic)": ({"contact": "hooke", "roll_mu": 0.05}, "as above, mu_R 0.05"),
     "rolling mu_R 0.2 (diagnostic)": ({"contact": "hooke", "roll_mu": 0.2}, "as above, mu_R 0.2"),
+    "foot arc 3 d_l": ({"foot_arc": 3}, "the foot: an arc of radius 3 large diameters tangent to the incline and "
+                                         "the flat, against the study's sharp corner (its Fig. 1)"),
+    "foot arc 10 d_l": ({"foot_arc": 10}, "as above, radius 10 large diameters"),
+    "gate lifted at 1": ({"gate_lift": 1}, "the gate lifted along the bed's normal at 1 sqrt(g d_s), its lower "
+                                           "edge a plate's edge, against its removal at once (the study does not "
+                                           "say how it opens)"),
+    "gate lifted at 0.2": ({"gate_lift": 0.2}, "as above, at 0.2 sqrt(g d_s)"),
 }
 # the row a hypothesis is compared with, where it is not the baseline: rolling resistance exists only on
 # the hooke contact, so it is measured against the hooke contact without it
 AGAINST = {h: "hooke contact" for h in HYPOTHESES if h.startswith("rolling")}
-NOT_RUN = {
-    "the foot's transition arc": "the deck's walls are fix wall/walton-braun's infinite planes, whose meeting "
-                                 "is the sharp foot; an arc of a few d_l needs a curved, bounded wall piece",
-    "the gate lifted, not removed at once": "the gate is an infinite plane, removed in one step; a gate whose "
-                                            "lower edge rises needs a bounded wall piece",
-}
+# hypotheses of issue 37 that no deck option reaches yet (none: each has its row)
+NOT_RUN: dict[str, str] = {}
 RUN = {"preset": "small", "init": "mixed"}
 # the commit of the first table's runs (results/003_bidisperse/rollers/hypotheses_provenance.json then),
 # for its rows that carry none
@@ -156,8 +158,9 @@ def markdown(table: dict, seeds: list[int]) -> str:
                      f"{cell(row, 'height', 1)} |")
     lines += ["", "What each tests:", ""]
     lines += [f"- **{h}**: {why}." for h, (_, why) in HYPOTHESES.items()]
-    lines += ["", "Not run (each needs a new deck option):", ""]
-    lines += [f"- **{h}**: {why}." for h, why in NOT_RUN.items()]
+    if NOT_RUN:
+        lines += ["", "Not run (each needs a new deck option):", ""]
+        lines += [f"- **{h}**: {why}." for h, why in NOT_RUN.items()]
     return "\n".join(lines) + "\n"
 
 
