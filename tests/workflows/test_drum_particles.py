@@ -5,6 +5,7 @@ centroid, and a constrained triangulation with the triangle formulas for the
 second moments (Steger's fan is what the generator uses).
 """
 
+import hashlib
 import math
 
 import numpy as np
@@ -143,3 +144,18 @@ def test_bad_input_is_one_line_and_exit_2(tmp_path, capsys, argv, message):
     err = capsys.readouterr().err
     assert err.startswith("ERROR: drum particles: ") and message in err and err.count("\n") == 1
     assert not (tmp_path / "particles.data").exists()
+
+
+def test_seed_3_builds_its_clusters_and_seed_1_draws_what_it_drew():
+    """One of seed 3's non-convex clusters takes 1375 tries (the bound was 1000: the deck stopped
+    with "could not build a non-convex cluster"); a larger bound leaves every other draw alone."""
+    from workflows.geometry.drum_shapes import particle_sets
+
+    three = particle_sets(seed=3)
+    assert len(three.nonconvex) == len(three.convex) == len(three.round) == 492
+    # every outline of seed 1 (SETS), as drawn under the bound of 1000 (the digest of 3fc398f's)
+    digest = hashlib.sha256()
+    for group in (SETS.round, SETS.convex, SETS.nonconvex):
+        for poly in group:
+            digest.update(np.ascontiguousarray(poly, dtype=float).tobytes())
+    assert digest.hexdigest() == "3756865d4294fa4588f7165e0d4162919f501acf17b09b5f1304133a5c5bacd6"

@@ -163,6 +163,9 @@ def _attach(cluster: Polygon, monomer: np.ndarray, rng: np.random.Generator) -> 
     return joined, placed
 
 
+CLUSTER_TRIES = 20000
+
+
 def nonconvex_cluster(rng: np.random.Generator, opts: ShapeOptions) -> np.ndarray:
     """A rigid cluster of 2 or 3 convex monomers joined along edges, circumradius R_mean: its outline."""
     return nonconvex_cluster_parts(rng, opts)[0]
@@ -171,7 +174,9 @@ def nonconvex_cluster(rng: np.random.Generator, opts: ShapeOptions) -> np.ndarra
 def nonconvex_cluster_parts(rng: np.random.Generator, opts: ShapeOptions) -> tuple[np.ndarray, list[np.ndarray]]:
     """The cluster's outline and its convex monomers, in the outline's frame (the polygon model's parts)."""
     count = 3 if rng.uniform() < opts.triple_share else 2
-    for _ in range(1000):
+    # (seed 3's 314 clusters at small take up to 1375 tries; a seed whose clusters all take fewer
+    # draws the same shapes under any larger bound)
+    for _ in range(CLUSTER_TRIES):
         first = irregular_convex(rng, opts)
         cluster, pieces = Polygon(first), [first]
         for _ in range(count - 1):
@@ -193,7 +198,7 @@ def nonconvex_cluster_parts(rng: np.random.Generator, opts: ShapeOptions) -> tup
                     and inside > 0.1 * math.sqrt(cluster.area)):
                 scale = opts.mean_radius / np.hypot(corners[:, 0], corners[:, 1]).max()
                 return corners * scale, [(piece - centre) * scale for piece in pieces]
-    raise RuntimeError("could not build a non-convex cluster in 1000 tries")
+    raise RuntimeError(f"could not build a non-convex cluster in {CLUSTER_TRIES} tries")
 
 
 @dataclass(frozen=True)
