@@ -378,8 +378,7 @@ def test_max_wall_s_sweeps_stop_and_the_next_one_carries_on(tmp_path, monkeypatc
     out = tmp_path / "out"
     assert main([str(spec), "--out", str(out), "--max-wall-s", "9"]) == 1
     assert {r["status"] for r in index(out)} == {"missing"}
-    # (each sweep moves the runs on by what its seconds allow: fewer steps on a loaded machine, so the
-    # number of sweeps is bounded well above the 3-6 an idle one needs)
+    # (a loaded machine needs more sweeps than the 3-6 of an idle one)
     for _ in range(120):
         if main([str(spec), "--out", str(out), "--max-wall-s", "9"]) == 0:
             break
