@@ -95,13 +95,16 @@ all: $(BUILD)/librpykernel.so
 # Native tests of the kernels (no LAMMPS), on common/native_test.h; run by
 # tests/plugins/test_native_kernels.py.
 NATIVE_TESTS := $(BUILD)/test_retard_law $(BUILD)/test_walton_braun_law $(BUILD)/test_rpy_blocks \
-                $(BUILD)/test_chute_bed_profile $(BUILD)/test_contact_law_batch $(BUILD)/test_polygon_overlap
+                $(BUILD)/test_chute_bed_profile $(BUILD)/test_contact_law_batch $(BUILD)/test_polygon_overlap \
+                $(BUILD)/test_polygon_clip_skip
 $(BUILD)/test_retard_law: physics/rotation_retard/test_retard_law.cpp physics/rotation_retard/retard_law.h common/native_test.h
 $(BUILD)/test_walton_braun_law: physics/walton_braun/test_walton_braun_law.cpp physics/walton_braun/walton_braun_law.h $(COMMON_H)
 $(BUILD)/test_rpy_blocks: physics/rotne_prager/test_rpy_blocks.cpp physics/rotne_prager/rpy_blocks.h common/native_test.h
 $(BUILD)/test_chute_bed_profile: geometry/regions/test_chute_bed_profile.cpp geometry/regions/chute_bed_profile.h common/native_test.h
 $(BUILD)/test_polygon_overlap: physics/polygon/test_polygon_overlap.cpp physics/polygon/polygon_overlap.h \
                                physics/polygon/polygon_contact_law.h common/native_test.h
+$(BUILD)/test_polygon_clip_skip: physics/polygon/test_polygon_clip_skip.cpp physics/polygon/polygon_overlap.h \
+                                 common/native_test.h
 $(filter-out $(BUILD)/test_contact_law_batch,$(NATIVE_TESTS)):
 	@mkdir -p $(BUILD)
 	g++ -std=c++17 -O2 -Wall -Wextra -Icommon -o $@ $<

@@ -28,23 +28,9 @@ using namespace PolygonContact;
 
 static const char HISTORY_ID[] = "POLYGON_AREA_HISTORY";
 
-// a circle holding the polygon: about the mean of its corners, out to the farthest one
-static void bounding_circle(const Polygon &p, Vec2 &centre, double &reach)
-{
-  Vec2 m{0.0, 0.0};
-  for (int k = 0; k < p.n; k++) m = m + p.v[k];
-  centre = (1.0 / p.n) * m;
-  double r2 = 0.0;
-  for (int k = 0; k < p.n; k++) {
-    const Vec2 d = p.v[k] - centre;
-    r2 = std::fmax(r2, dot(d, d));
-  }
-  reach = std::sqrt(r2);
-}
-
 PairPolygonArea::PairPolygonArea(LAMMPS *lmp) :
     Pair(lmp), law{0.0, 0.0, 0.0, 1.0 / 3.0}, max_contacts(48), wallbit(0), history(nullptr), shape(nullptr),
-    scratch(nullptr)
+    scratch(nullptr), placed(nullptr), placed_call(nullptr), nplaced(0), call(0)
 {
   single_enable = 0;
   no_virial_fdotr_compute = 1;    // ghosts get no force: the virial is tallied per contact
@@ -56,6 +42,8 @@ PairPolygonArea::~PairPolygonArea()
 {
   TypeFlags::destroy(this, memory);
   delete[] scratch;
+  delete[] placed;
+  delete[] placed_call;
   if (history && modify->get_fix_by_id(HISTORY_ID)) modify->delete_fix(HISTORY_ID);
 }
 
@@ -132,6 +120,20 @@ double PairPolygonArea::init_one(int, int)
   return twice_the_largest_radius(atom, world);
 }
 
+const PairPolygonArea::Part *PairPolygonArea::parts_of(int i)
+{
+  Part *own = placed + FixPolygonShape::MAX_PARTS * i;
+  if (placed_call[i] == call) return own;
+  placed_call[i] = call;
+  for (int k = 0; k < shape->parts(i); k++) {
+    shape->world_part(i, k, own[k].outline);
+    enclosing_circle(own[k].outline.v, own[k].outline.n, own[k].centre, own[k].reach);
+    double area;
+    area_centroid(own[k].outline.v, own[k].outline.n, area, own[k].centroid);
+  }
+  return own;
+}
+
 void PairPolygonArea::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
@@ -148,9 +150,19 @@ void PairPolygonArea::compute(int eflag, int vflag)
 
   const int inum = list->inum;
   int *ilist = list->ilist, *numneigh = list->numneigh, **firstneigh = list->firstneigh;
-  Polygon own[FixPolygonShape::MAX_PARTS], other[FixPolygonShape::MAX_PARTS];
-  Vec2 own_centre[FixPolygonShape::MAX_PARTS], other_centre[FixPolygonShape::MAX_PARTS];
-  double own_reach[FixPolygonShape::MAX_PARTS], other_reach[FixPolygonShape::MAX_PARTS];
+  const int nall = atom->nlocal + atom->nghost;
+  if (nall > nplaced) {
+    delete[] placed;
+    delete[] placed_call;
+    nplaced = nall + nall / 4 + 16;
+    placed = new Part[static_cast<size_t>(FixPolygonShape::MAX_PARTS) * nplaced];
+    placed_call = new int[nplaced];
+    for (int k = 0; k < nplaced; k++) placed_call[k] = -1;
+    call = 0;
+  }
+  call = call == 0x7fffffff ? 0 : call + 1;
+  if (call == 0)
+    for (int k = 0; k < nplaced; k++) placed_call[k] = -1;
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
@@ -158,10 +170,7 @@ void PairPolygonArea::compute(int eflag, int vflag)
     const int nold = static_cast<int>(old[0]);
     int nnew = 0;
     const int nown = shape->parts(i);
-    for (int k = 0; k < nown; k++) {
-      shape->world_part(i, k, own[k]);
-      bounding_circle(own[k], own_centre[k], own_reach[k]);
-    }
+    const Part *own = parts_of(i);
     const Body bi{{x[i][0], x[i][1]}, {v[i][0], v[i][1]}, omega[i][2]};
     const bool wall_i = mask[i] & wallbit;
     int *jlist = firstneigh[i];
@@ -173,10 +182,7 @@ void PairPolygonArea::compute(int eflag, int vflag)
       const double radsum = radius[i] + radius[j];
       if (dx * dx + dy * dy >= radsum * radsum) continue;
       const int nother = shape->parts(j);
-      for (int k = 0; k < nother; k++) {
-        shape->world_part(j, k, other[k]);
-        bounding_circle(other[k], other_centre[k], other_reach[k]);
-      }
+      const Part *other = parts_of(j);
       const Body bj{{x[j][0], x[j][1]}, {v[j][0], v[j][1]}, omega[j][2]};
       // a wall is a body of infinite mass: the contact's reduced mass is the particle's
       const double m_reduced = wall_i ? rmass[j] : wall_j ? rmass[i] : rmass[i] * rmass[j] / (rmass[i] + rmass[j]);
@@ -184,8 +190,8 @@ void PairPolygonArea::compute(int eflag, int vflag)
       for (int a = 0; a < nown; a++)
         for (int b = 0; b < nother; b++) {
           // parts whose circles about their corners' mean do not meet cannot touch
-          const Vec2 gap = own_centre[a] - other_centre[b];
-          const double reach = own_reach[a] + other_reach[b];
+          const Vec2 gap = own[a].centre - other[b].centre;
+          const double reach = own[a].reach + other[b].reach;
           if (dot(gap, gap) >= reach * reach) continue;
           double xi = 0.0;
           for (int m = 0; m < nold; m++) {
@@ -196,8 +202,11 @@ void PairPolygonArea::compute(int eflag, int vflag)
             }
           }
           // the same arithmetic from both sides: the particle of the smaller ID is "1"
-          const ContactForce c = i_first ? contact(law, own[a], other[b], bi, bj, m_reduced, dt, xi)
-                                  : contact(law, other[b], own[a], bj, bi, m_reduced, dt, xi);
+          const ContactForce c = i_first
+              ? contact(law, own[a].outline, other[b].outline, own[a].centroid, other[b].centroid, bi, bj,
+                        m_reduced, dt, xi)
+              : contact(law, other[b].outline, own[a].outline, other[b].centroid, own[a].centroid, bj, bi,
+                        m_reduced, dt, xi);
           if (!c.touching) continue;
           if (nnew == max_contacts)
             error->one(FLERR, "Pair polygon/area: atom {} has more than {} part contacts; raise "

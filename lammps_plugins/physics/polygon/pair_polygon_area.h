@@ -55,6 +55,19 @@ class PairPolygonArea : public Pair {
   class FixPerAtomStore *history;
   class FixPolygonShape *shape;
   double *scratch;    // one atom's new records
+
+  // An atom's parts in world coordinates, with the circle about their
+  // corners' mean and their centroid, found once per force call on first
+  // use: an atom meets several neighbours, each from both sides.
+  struct Part {
+    PolygonContact::Polygon outline;
+    PolygonContact::Vec2 centre, centroid;
+    double reach;
+  };
+  Part *placed;          // MAX_PARTS per atom, local and ghost
+  int *placed_call;      // the force call an atom's entry was placed in
+  int nplaced, call;
+  const Part *parts_of(int i);
   void allocate();
 };
 

@@ -95,8 +95,9 @@ inline Vec2 contact_normal(const Overlap &o, Vec2 c1, Vec2 c2)
 // The force between part p1 (of particle b1) and part p2 (of b2), with the
 // tangential slip xi (the contact's history, 0 when it begins) advanced by dt.
 // m_reduced = m1 m2 / (m1 + m2) of the particles.
-inline ContactForce contact(const Params &prm, const Polygon &p1, const Polygon &p2, const Body &b1, const Body &b2,
-                     double m_reduced, double dt, double &xi)
+// c1 and c2 are the parts' centroids (area_centroid), which orient the normal.
+inline ContactForce contact(const Params &prm, const Polygon &p1, const Polygon &p2, Vec2 c1, Vec2 c2,
+                            const Body &b1, const Body &b2, double m_reduced, double dt, double &xi)
 {
   ContactForce f;
   const Overlap o = overlap(p1, p2);
@@ -104,10 +105,6 @@ inline ContactForce contact(const Params &prm, const Polygon &p1, const Polygon 
     xi = 0.0;
     return f;
   }
-  double a1, a2;
-  Vec2 c1, c2;
-  area_centroid(p1.v, p1.n, a1, c1);
-  area_centroid(p2.v, p2.n, a2, c2);
   const Vec2 n = contact_normal(o, c1, c2);
   const Vec2 t{-n.y, n.x};
   const Vec2 P = o.centroid;
@@ -143,6 +140,16 @@ inline ContactForce contact(const Params &prm, const Polygon &p1, const Polygon 
   f.torque2 = cross(P - b2.com, f.force);
   f.torque1 = cross(P - b1.com, -1.0 * f.force);
   return f;
+}
+
+inline ContactForce contact(const Params &prm, const Polygon &p1, const Polygon &p2, const Body &b1, const Body &b2,
+                            double m_reduced, double dt, double &xi)
+{
+  double a1, a2;
+  Vec2 c1, c2;
+  area_centroid(p1.v, p1.n, a1, c1);
+  area_centroid(p2.v, p2.n, a2, c2);
+  return contact(prm, p1, p2, c1, c2, b1, b2, m_reduced, dt, xi);
 }
 
 }    // namespace PolygonContact

@@ -48,6 +48,9 @@ inline Vec2 operator*(double s, Vec2 a) { return {s * a.x, s * a.y}; }
 inline double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
 inline double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
 inline double norm(Vec2 a) { return std::sqrt(dot(a, a)); }
+// std::fmax and fmin are calls into libm on x86-64 (their NaN rules); these inline
+inline double larger(double a, double b) { return a < b ? b : a; }
+inline double smaller(double a, double b) { return b < a ? b : a; }
 
 struct Polygon {
   int n = 0;
@@ -92,16 +95,20 @@ inline void area_centroid(const Vec2 *v, int n, double &area, Vec2 &centroid)
 
 // Clip the working polygon (v, leaving) against the inner side of the line
 // through a -> b (Q's edge `edge`, counter-clockwise, so inside is on the left).
-inline int clip_half_plane(const Vec2 *v, const int *leaving, int n, Vec2 a, Vec2 b, int edge, Vec2 *out,
-                           int *out_leaving)
+// The working polygon starts at v[start]: its corners are v[start], v[start + 1],
+// ... (cyclically); the clipped polygon is written from out[0].
+inline int clip_half_plane(const Vec2 *v, const int *leaving, int n, int start, Vec2 a, Vec2 b, int edge,
+                           Vec2 *out, int *out_leaving)
 {
   const Vec2 d = b - a;
   const double len = norm(d);
   if (n == 0 || len == 0.0) return 0;
+  double side[MAX_OVERLAP];    // each corner's signed distance, found once
+  for (int k = 0; k < n; k++) side[k] = cross(d, v[k] - a) / len;
   int m = 0;
-  for (int i = 0; i < n; i++) {
-    const int j = (i + 1) % n;
-    const double si = cross(d, v[i] - a) / len, sj = cross(d, v[j] - a) / len;
+  for (int step = 0, i = start; step < n; step++, i = i + 1 == n ? 0 : i + 1) {
+    const int j = i + 1 == n ? 0 : i + 1;
+    const double si = side[i], sj = side[j];
     const bool in_i = si >= 0.0, in_j = sj >= 0.0;
     if (in_i && in_j) {
       out[m] = v[j];
@@ -119,18 +126,43 @@ inline int clip_half_plane(const Vec2 *v, const int *leaving, int n, Vec2 a, Vec
   return m;
 }
 
+// A circle holding the corners v[0..n-1]: about their mean, out to the farthest.
+inline void enclosing_circle(const Vec2 *v, int n, Vec2 &centre, double &reach)
+{
+  Vec2 m{0.0, 0.0};
+  for (int k = 0; k < n; k++) m = m + v[k];
+  centre = n > 0 ? (1.0 / n) * m : m;
+  double r2 = 0.0;
+  for (int k = 0; k < n; k++) r2 = larger(r2, dot(v[k] - centre, v[k] - centre));
+  reach = std::sqrt(r2);
+}
+
+// Whether every corner within `reach` of `centre` is on the inner side of the
+// line a -> b as clip_half_plane's side test finds it (side >= 0), with a
+// margin far above that test's round-off. The clip is then a no-op, which
+// only moves the working polygon's start one corner on.
+inline bool wholly_inside(Vec2 centre, double reach, Vec2 a, Vec2 b)
+{
+  const Vec2 d = b - a;
+  const double len = norm(d);
+  if (!(len > 0.0)) return false;
+  const double margin =
+      1e-13 * (std::fabs(a.x) + std::fabs(a.y) + std::fabs(centre.x) + std::fabs(centre.y) + reach + len);
+  return cross(d, centre - a) / len - reach > margin;
+}
+
 // the larger side of the polygon's bounding box
 inline double extent(const Polygon &p)
 {
   if (p.n == 0) return 0.0;
   double x0 = p.v[0].x, x1 = x0, y0 = p.v[0].y, y1 = y0;
   for (int i = 1; i < p.n; i++) {
-    x0 = std::fmin(x0, p.v[i].x);
-    x1 = std::fmax(x1, p.v[i].x);
-    y0 = std::fmin(y0, p.v[i].y);
-    y1 = std::fmax(y1, p.v[i].y);
+    x0 = smaller(x0, p.v[i].x);
+    x1 = larger(x1, p.v[i].x);
+    y0 = smaller(y0, p.v[i].y);
+    y1 = larger(y1, p.v[i].y);
   }
-  return std::fmax(x1 - x0, y1 - y0);
+  return larger(x1 - x0, y1 - y0);
 }
 
 // The overlap of convex counter-clockwise polygons p and q.
@@ -139,22 +171,45 @@ inline Overlap overlap(const Polygon &p, const Polygon &q)
   Overlap o;
   Vec2 buf[2][MAX_OVERLAP];
   int lab[2][MAX_OVERLAP];
-  int n = p.n, cur = 0;
+  int n = p.n, cur = 0, start = 0;
   for (int i = 0; i < n; i++) {
     buf[0][i] = p.v[i];
     lab[0][i] = i;
   }
+  // An edge line of Q that the working polygon lies wholly inside of is
+  // skipped: its clip would copy the polygon starting one corner later, so
+  // the skip moves `start` instead, and the result is the same to the bit as
+  // clipping against every edge. Most of Q's edges face away from P.
+  // A clipped polygon lies inside the one it was clipped from, so a circle
+  // that held an earlier one holds it too: the circle is found again only
+  // once a third of the corners it was found for are gone.
+  Vec2 centre;
+  double reach;
+  enclosing_circle(buf[0], n, centre, reach);
+  int circled = n;
   for (int e = 0; e < q.n && n > 0; e++) {
-    n = clip_half_plane(buf[cur], lab[cur], n, q.v[e], q.v[(e + 1) % q.n], e, buf[1 - cur], lab[1 - cur]);
+    const Vec2 a = q.v[e], b = q.v[e + 1 == q.n ? 0 : e + 1];
+    if (wholly_inside(centre, reach, a, b)) {
+      start = start + 1 == n ? 0 : start + 1;
+      continue;
+    }
+    n = clip_half_plane(buf[cur], lab[cur], n, start, a, b, e, buf[1 - cur], lab[1 - cur]);
     cur = 1 - cur;
+    start = 0;
+    if (3 * n <= 2 * circled) {
+      enclosing_circle(buf[cur], n, centre, reach);
+      circled = n;
+    }
   }
   // drop the edges of zero length (within round-off of the shapes' size): a
   // corner that touches the other outline leaves one, labelled with the
   // other polygon, which would count the touch as two crossings
+  if (n == 0) return o;
   const double tol = 1e-12 * (extent(p) + extent(q));
   o.n = 0;
-  for (int i = 0; i < n; i++) {
-    if (norm(buf[cur][(i + 1) % n] - buf[cur][i]) <= tol) continue;
+  for (int step = 0; step < n; step++) {
+    const int i = (start + step) % n, next = (start + step + 1) % n;
+    if (norm(buf[cur][next] - buf[cur][i]) <= tol) continue;
     o.v[o.n] = buf[cur][i];
     o.leaving[o.n++] = lab[cur][i];
   }
