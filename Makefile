@@ -10,7 +10,7 @@ FASTPARSE := postprocess/io/_native/libgafastparse.so
 
 SWEEP   ?= workflows/sweeps/bidisperse_coarse.toml
 
-.PHONY: setup plugins liggghts test demo validate bench bench-scenes sweep study000 study002 crosscheck scorecard clean
+.PHONY: setup plugins liggghts test demo validate bench bench-scenes sweep study000 study002 study002-clump crosscheck scorecard clean
 
 MPI_PTH := $(VENV)/.mpi_pth
 
@@ -81,14 +81,35 @@ study000: setup
 	$(VPY) -m workflows.sweeps.runner workflows/sweeps/fronts_linear_paper.toml --jobs $(NP)
 	$(VPY) -m workflows.reports.fronts_report
 
-# study 002 at the small preset: the repose protocol for the three particle
-# sets (about an hour on 2 cores; a finished run is kept), then the report
-# (results/002_drum/, docs/study_002.md)
+# Study 002 in its own model (-var model polygon): the repose protocol for the
+# three particle sets, seeds STUDY002_SEEDS at DRUM_PRESET (small: 35-90 min a
+# run on one core), then seed 1 of each set at paper (STUDY002_PAPER=0 leaves
+# them out; hours each). Every run checkpoints and is started with -var
+# resume 1: a finished run is skipped, a stopped one goes on. Then the reports
+# (results/002_drum/polygon/, docs/study_002_polygon.md; paper:
+# results/002_drum/polygon_paper/, docs/study_002_polygon_paper.md).
 DRUM_PRESET ?= small
+STUDY002_SEEDS ?= 1 2 3
+STUDY002_PAPER ?= 1
+DRUM_RUN = $(VENV)/bin/lmp -in decks/drum.in -log none -screen none -var model polygon -var resume 1
 study002: setup
+	@for k in $(STUDY002_SEEDS); do for s in round convex nonconvex; do \
+	  echo "$(DRUM_PRESET) $$s $$k"; done; done | xargs -r -P $(NP) -L 1 sh -c \
+	  '$(DRUM_RUN) -var preset $$0 -var shapes $$1 -var seed $$2 -var out out/drum_polygon/seed$$2/$$0_$$1'
+	$(VPY) -m workflows.reports.drum_report --preset $(DRUM_PRESET) --results results/002_drum/polygon \
+	  --readme docs/study_002_polygon.md --out $(foreach k,$(STUDY002_SEEDS),out/drum_polygon/seed$(k))
+	@if [ "$(STUDY002_PAPER)" = 1 ]; then \
+	  for s in round convex nonconvex; do echo "paper $$s 1"; done | xargs -r -P $(NP) -L 1 sh -c \
+	    '$(DRUM_RUN) -var preset $$0 -var shapes $$1 -var seed $$2 -var out out/drum_polygon/seed$$2/$$0_$$1' && \
+	  $(VPY) -m workflows.reports.drum_report --preset paper --results results/002_drum/polygon_paper \
+	    --readme docs/study_002_polygon_paper.md --out out/drum_polygon/seed1; fi
+
+# Study 002 with the clump model (-var model clump, the second model): seed 1
+# of each set at DRUM_PRESET (results/002_drum/, docs/study_002.md)
+study002-clump: setup
 	@for s in round convex nonconvex; do \
 	  test -f out/drum/$(DRUM_PRESET)_$$s/run.json || echo $$s; done | \
-	  xargs -r -P $(NP) -I{} $(VENV)/bin/lmp -in decks/drum.in -var preset $(DRUM_PRESET) \
+	  xargs -r -P $(NP) -I{} $(VENV)/bin/lmp -in decks/drum.in -var model clump -var preset $(DRUM_PRESET) \
 	    -var shapes {} -var out out/drum/$(DRUM_PRESET)_{} -log none -screen none
 	$(VPY) -m workflows.reports.drum_report --preset $(DRUM_PRESET)
 

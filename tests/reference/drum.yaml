@@ -1,6 +1,7 @@
 deck: decks/drum.in
 preset: tiny
 variables:
+  model: clump
   shapes: nonconvex
 seed_variable: seed
 seed: 1

@@ -109,8 +109,9 @@ def test_bulk_energies_are_exact_in_free_fall(out, model):
     ({"omega": -0.1}, "drum: -var omega must be > 0 rad/s, got -0.1"),
     ({"protocol": "spin"}, "drum: -var protocol must be repose or rotate, got spin"),
     ({"drum_radius": 0.05}, "the fill does not fit in the drum: 40 particles"),
-    ({"disc_radius": 0.6, "spacing": 1.0}, "the disc spacing 0.01225 m is larger than the smallest particle"),
-    ({"spacing": 0.6}, "drum: -var spacing 0.6 is over twice the disc radius 0.25: the outline would have gaps"),
+    # the clump model's discs (the polygon model has none)
+    ({"model": "clump", "disc_radius": 0.6, "spacing": 1.0}, "the disc spacing 0.01225 m is larger than the smallest particle"),
+    ({"model": "clump", "spacing": 0.6}, "drum: -var spacing 0.6 is over twice the disc radius 0.25: the outline would have gaps"),
     ({"e": 0}, "drum: -var e must be in (0, 1], got 0"),
 ])
 def test_bad_input_stops_before_any_run(refused, variables, message):

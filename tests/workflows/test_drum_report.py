@@ -53,8 +53,19 @@ def test_runs_of_several_seeds_are_products_of_their_own_and_summed_over_seeds(t
     assert summary["seeds"]["convex"]["seeds"] == [1, 2]
     assert summary["seeds"]["convex"]["angle_of_repose"] == [one["angle_of_repose"], two["angle_of_repose"]]
     assert summary["runs"]["convex"]["angle_of_repose"] == one["angle_of_repose"]    # the lowest seed's
+    assert summary["seeds"]["convex"]["bulk_slide_share"] == [one["bulk_slide_share"], two["bulk_slide_share"]]
+    assert "- none yet: each set needs two seeds or more." in readme.read_text()    # one set: no differences
     assert [r["seed"] for r in csv.DictReader((results / "index.csv").open())] == ["1", "2"]
     assert "| convex | 1, 2 |" in readme.read_text()
     # the same seed twice is refused
     assert drum_report.main(["--out", str(folders[0]), str(folders[0]), "--results", str(results),
                              "--readme", str(readme), "--preset", "tiny"]) == 2
+
+
+def test_the_differences_between_sets_over_seeds_give_welch_p():
+    over = {"convex": {"angle_of_marginal_stability": [35.0, 36.0, 37.0], "angle_of_repose": [28.0, 28.5]},
+            "nonconvex": {"angle_of_marginal_stability": [39.0, 40.0, 41.0], "angle_of_repose": [28.0]}}
+    lines = drum_report.seed_differences(over)
+    # t = 4 / sqrt(2/3) on 4 degrees of freedom; phi_R has one non-convex seed and is left out
+    assert lines == ["- angle of marginal stability, nonconvex minus convex: 4 deg (p = 0.008; 3 and 3 seeds); "
+                     "the study: +3.76 deg."]

@@ -55,6 +55,17 @@ SHIPPED = {
     "002-convex-repose": "single run",
     "002-nonconvex-stability": "single run",
     "002-ball-bearing": "single run",
+    "002-polygon-repose-round": "not run",
+    "002-polygon-stability-round": "not run",
+    "002-polygon-repose-convex": "differs",
+    "002-polygon-stability-convex": "differs",
+    "002-polygon-repose-nonconvex": "single run",
+    "002-polygon-stability-nonconvex": "single run",
+    "002-polygon-round-below-convex": "not run",
+    "002-polygon-round-below-nonconvex": "not run",
+    "002-polygon-convex-repose": "single run",
+    "002-polygon-nonconvex-stability": "single run",
+    "002-polygon-ball-bearing": "not run",
     "001-cs6-cs7-peak": "not resolved",
     "001-cs6-cs7-scatter": "reproduced",
     "001-cs6-cs7-width": "reproduced",
@@ -190,3 +201,23 @@ def test_a_flat_claim_over_named_levels_takes_its_band_from_the_lowest_group(tmp
     assert judged.verdict == v.CONTRARY and judged.measured["band"] == pytest.approx(0.1 * 0.311)
     assert list(judged.measured["mean"]) == ["mixed", "small_bottom", "small_top"]
     assert judge({**claim, "band_relative": 0.5}, index).verdict == v.REPRODUCED    # 0.09 + 2 SE < 0.156
+
+
+def test_a_drum_difference_over_seeds_takes_the_welch_test_or_its_band():
+    from workflows.publish import verdicts as v
+    from workflows.publish.summary_measures import drum_seeds
+
+    claim = {"a": {"shapes": "convex"}, "b": {"shapes": "nonconvex"}, "key": "angle_of_marginal_stability",
+             "direction": "higher"}
+    summary = {"seeds": {"convex": {"angle_of_marginal_stability": [35.0, 36.0, 37.0]},
+                         "nonconvex": {"angle_of_marginal_stability": [39.0, 40.0, 41.0]}}}
+    judged = drum_seeds(claim, summary)
+    assert judged.verdict == v.REPRODUCED and judged.measured["difference"] == 4.0
+    assert judged.p == pytest.approx(0.00805, abs=5e-5)    # t = 4 / sqrt(2/3) = 4.90, 4 degrees of freedom
+    assert drum_seeds({**claim, "direction": "lower"}, summary).verdict == v.CONTRARY
+    two = {"seeds": {**summary["seeds"], "nonconvex": {"angle_of_marginal_stability": [39.0, 40.0]}}}
+    assert drum_seeds(claim, two).verdict == v.SINGLE_RUN
+    assert drum_seeds({**claim, "b": {"shapes": "round"}}, summary).verdict == v.NOT_RUN
+    flat = {"a": claim["a"], "b": claim["b"], "key": claim["key"]}
+    assert drum_seeds({**flat, "band": 6.0}, summary).verdict == v.REPRODUCED    # 4 + 2 x 0.82 <= 6
+    assert drum_seeds({**flat, "band": 2.0}, summary).verdict == v.CONTRARY     # 4 - 1.63 > 2

@@ -165,7 +165,8 @@ SCENES = {
     "bidisperse_small": ("decks/bidisperse.in", {"ratio": 3, "vs": 0.6, "preset": "small"}, "seed",
                          bidisperse_quantities),
     "heap": ("decks/validation/heap.in", {}, "seed", heap_quantities),
-    "drum": ("decks/drum.in", {"shapes": "nonconvex"}, "seed", drum_quantities),
+    # the clump model, the one tests/reference/drum.yaml was made with
+    "drum": ("decks/drum.in", {"shapes": "nonconvex", "model": "clump"}, "seed", drum_quantities),
 }
 
 

@@ -23,7 +23,7 @@ from postprocess.io.output import write_atomic, write_json
 from workflows.engines.deck_runner import PROJECT_ROOT
 from workflows.publish import verdicts as v
 from workflows.publish.scorecard_groups import judge
-from workflows.publish.summary_measures import MEASURES, drum_angle
+from workflows.publish.summary_measures import MEASURES, drum_angle, drum_seeds
 
 KINDS = ("value", "effect", "magnitude")
 
@@ -38,6 +38,12 @@ def rule_in_words(claim: dict) -> str:
         return (f"value rule on the seeds' run angles where n >= {v.MIN_SEEDS} (agrees when |mean - "
                 f"{claim['published']}| <= 2 sqrt(SE^2 + {claim.get('published_sd', 0.0)}^2)); with fewer, one "
                 "drum run, whose avalanches are not independent seeds")
+    if claim.get("measure") == "drum_seeds" and "band" in claim:
+        return (f"effect over seeds: the {claim['a']['shapes']} and {claim['b']['shapes']} means of {claim['key']} "
+                f"differ by less than {claim['band']:g} with 2 SE; n >= {v.MIN_SEEDS} seeds per set")
+    if claim.get("measure") == "drum_seeds":
+        return (f"effect over seeds: {claim['key']} of {claim['b']['shapes']} minus {claim['a']['shapes']} "
+                f"{claim['direction']}, two-sided Welch p < {v.ALPHA}; n >= {v.MIN_SEEDS} seeds per set")
     if kind == "value":
         return (f"value: agrees when |mean - {claim['published']}| <= 2 sqrt(SE^2 + "
                 f"{claim.get('published_sd', 0.0)}^2); not resolved when 2 SE > "
@@ -62,6 +68,8 @@ def judge_claim(claim: dict, path: Path) -> v.Judgement:
         return judged or v.Judgement(v.NOT_RUN)
     if claim.get("measure") == "drum_angle":
         return drum_angle(claim, json.loads(path.read_text()))
+    if claim.get("measure") == "drum_seeds":
+        return drum_seeds(claim, json.loads(path.read_text()))
     return judge(claim, path)
 
 
@@ -103,10 +111,12 @@ def load_claims(path: Path) -> list[dict]:
         where = f"{path}: claim {claim.get('id')}"
         if claim.get("kind") not in KINDS:
             raise ValueError(f"{where}: kind must be one of {', '.join(KINDS)}, got {claim.get('kind')!r}")
-        if "measure" in claim and claim["measure"] not in {*MEASURES, "drum_angle"}:
+        if "measure" in claim and claim["measure"] not in {*MEASURES, "drum_angle", "drum_seeds"}:
             raise ValueError(f"{where}: unknown measure {claim['measure']!r}")
         needed = {"value": ["published", "resolution_relative"],
                   "magnitude": ["a", "b", "published_value", "band"]}.get(claim["kind"], [])
+        if claim.get("measure") == "drum_seeds":
+            needed = ["a", "b", "key"] + ([] if "band" in claim else ["direction"])
         if claim["kind"] == "effect" and "measure" not in claim:
             needed = {"minimum": ["along"], "flat": ["along", "band_relative"]}.get(claim.get("shape"),
                                                                                       ["a", "b", "direction"])

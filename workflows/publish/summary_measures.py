@@ -146,3 +146,21 @@ def drum_angle(claim: dict, summary: dict):
     return v.Judgement(v.SINGLE_RUN, round(run[claim["key"]], 2), 1,
                        notes={"sd over avalanches": round(run[claim["key"] + "_std"], 2),
                               "avalanches": run["n_avalanches"]})
+
+
+def drum_seeds(claim: dict, summary: dict):
+    """An effect between two particle sets (study 002) over their seeds' runs: the Welch test of
+    ``key`` of set b against set a in ``direction``, or, with ``band`` (the key's units), whether
+    the two sets' means lie within it of each other."""
+    seeds = summary.get("seeds", {})
+
+    def group(side: str) -> v.Group:
+        entry = seeds.get(claim[side]["shapes"], {})
+        return v.Group([x for x in entry.get(claim["key"], []) if x is not None])
+
+    a, b = group("a"), group("b")
+    if min(a.n, b.n) == 0:
+        return v.Judgement(v.NOT_RUN)
+    if "band" in claim:
+        return v.flat({claim["a"]["shapes"]: a, claim["b"]["shapes"]: b}, claim["band"])
+    return v.effect(a, b, claim["direction"])

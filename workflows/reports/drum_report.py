@@ -4,7 +4,9 @@ write docs/study_002.md's generated section from those products.
     python -m workflows.reports.drum_report [--out out/drum [OUT2 ...]] [--results results/002_drum] [--preset small]
 
 Inputs: the repose-protocol runs ``<out>/<preset>_<shapes>/`` of decks/drum.in
-(``make study002``); several --out folders hold runs of other seeds (each
+(``make study002``: the polygon model into results/002_drum/polygon/;
+``make study002-clump``: the clump model into results/002_drum/); several
+--out folders hold runs of other seeds (each
 run's seed is its run.json's). Each is analysed by postprocess avalanches
 with the run's drum radius, its energy log (the drum's omega per frame) and
 its stages (avalanches counted from the first stop-and-go cycle). Products:
@@ -14,7 +16,7 @@ revision; no per-frame series), ``index.csv`` (one row per run),
 ``provenance.json``, ``figures/<shapes>_<preset>[_seed<k>].png`` and
 ``summary.json`` (the lowest seed's angles per set under ``runs``, every
 seed's under ``seeds``, the study's qualitative findings as measured, and
-the speed-against-error table when bench/bench_drum_error.py has written it).
+every ``bench_*.txt`` table a benchmark wrote into the results folder).
 """
 
 from __future__ import annotations
@@ -42,6 +44,11 @@ SHAPES = ("round", "convex", "nonconvex")
 PUBLISHED = {"round": {"phi_R": 18.7, "phi_MS": 38.42, "phi_MS_sd": 1.49},
              "convex": {"phi_R": 29.3, "phi_MS": 41.38, "phi_MS_sd": 1.9},
              "nonconvex": {"phi_R": 28.8, "phi_MS": 45.14, "phi_MS_sd": 2.26}}
+# the make targets whose reports write these results
+MAKE_TARGETS = {"results/002_drum": "`make study002-clump`", "results/002_drum/polygon": "`make study002`",
+                "results/002_drum/polygon_paper": "`make study002`"}
+# each run's quantities kept per seed in summary.json (the scorecard's tests over seeds read them)
+SEED_KEYS = ("angle_of_repose", "angle_of_marginal_stability", "n_avalanches", "bulk_slide_share")
 BEGIN, END = "<!-- study 002: begin (workflows/reports/drum_report.py) -->", "<!-- study 002: end -->"
 INDEX_COLUMNS = ("shapes", "preset", "seed", "status", "angle_of_repose", "angle_of_repose_std",
                  "angle_of_marginal_stability", "angle_of_marginal_stability_std", "n_avalanches",
@@ -85,6 +92,25 @@ def findings(p: dict) -> dict:
     if "round" in p and ("convex" in p or "nonconvex" in p):
         out["bulk_slide_share"] = {s: p[s]["bulk_slide_share"] for s in SHAPES if s in p}
     return out
+
+
+def seed_differences(over: dict) -> list[str]:
+    """The study's comparisons between sets, over each set's seeds: one line each."""
+    from workflows.publish.verdicts import Group, welch_p
+
+    lines = []
+    for a, b, key, study in (("convex", "nonconvex", "angle_of_marginal_stability", "+3.76"),
+                             ("convex", "nonconvex", "angle_of_repose", "-0.5"),
+                             ("convex", "round", "angle_of_repose", "-10.6"),
+                             ("nonconvex", "round", "angle_of_repose", "-10.1")):
+        if a not in over or b not in over:
+            continue
+        ga, gb = (Group([x for x in over[s].get(key, []) if x is not None]) for s in (a, b))
+        if min(ga.n, gb.n) < 2:
+            continue
+        lines.append(f"- {key.replace('_', ' ')}, {b} minus {a}: {_fmt(gb.mean - ga.mean)} deg "
+                     f"(p = {_fmt(welch_p(ga, gb), 2)}; {ga.n} and {gb.n} seeds); the study: {study} deg.")
+    return lines or ["- none yet: each set needs two seeds or more."]
 
 
 def _fmt(value, digits=3):
@@ -133,6 +159,8 @@ def markdown(summary: dict) -> str:
                 cells.append(f"{_fmt(mean)} +- {_fmt(se, 2)} ({len(x)})")
             lines.append(f"| {shape} | {', '.join(map(str, entry['seeds']))} | {cells[0]} | {pub['phi_R']} | "
                          f"{cells[1]} | {pub['phi_MS']} +- {pub['phi_MS_sd']} |")
+        lines += ["", "Differences over seeds (mean of b's seeds minus a's, two-sided Welch p; "
+                  "the scorecard's tests):", ""] + seed_differences(over)
     lines += ["", "The study's findings, as measured (differences in units of the two runs' combined "
               "avalanche-to-avalanche standard deviation):", ""]
     if "round_below_nonround_repose" in f:
@@ -152,9 +180,10 @@ def markdown(summary: dict) -> str:
                      f"moving): {shares}; the study sees it for round particles only.")
     lines.append("- fraying of the energy-height cycles with omega (Figs. 4-6): not measured here; it "
                  "needs the rotate protocol at the four omegas (5 turns each, 200-700 s of drum time).")
-    if summary.get("bench"):
-        lines += ["", "Speed against error (`bench/bench_drum_error.py`, its own reduced scene; see its "
-                  "header):", "", "```", *summary["bench"].strip().splitlines(), "```"]
+    for name, table in (summary.get("bench") or {}).items():
+        lines += ["", f"`{name}.txt` (made by the command on its last line; the scene and settings are in "
+                  "that bench's header):", "", "```",
+                  *table.strip().splitlines(), "```"]
     lines += ["", f"Figures: `{summary.get('products', 'results/002_drum/')}figures/` (Fig. 3, 8, 9, 10 and 4-6 panels per run).", "", END]
     return "\n".join(lines)
 
@@ -215,10 +244,9 @@ def main(argv=None) -> int:
             record = {**record, "git_revision": args.revision}
         p = product(analysis, facts, record)
         runs.setdefault(shape, p)    # the lowest seed's
-        entry = seeds.setdefault(shape, {"seeds": [], "angle_of_repose": [], "angle_of_marginal_stability": [],
-                                         "n_avalanches": [], "runs": []})
+        entry = seeds.setdefault(shape, {"seeds": [], "runs": [], **{key: [] for key in SEED_KEYS}})
         entry["seeds"].append(seed)
-        for key in ("angle_of_repose", "angle_of_marginal_stability", "n_avalanches"):
+        for key in SEED_KEYS:
             entry[key].append(p.get(key))
         entry["runs"].append(str(run))
         models.add(facts.get("model", "clump"))
@@ -241,14 +269,15 @@ def main(argv=None) -> int:
     summary = {"preset": args.preset, "published": PUBLISHED, "findings": findings(runs),
                "model": "/".join(sorted(models)),
                "products": _relative(args.results) + "/",
-               "made_by": "`make study002`" if args.results == parser.get_default("results") else
+               "made_by": MAKE_TARGETS[_relative(args.results)] if _relative(args.results) in MAKE_TARGETS else
                           f"`python -m workflows.reports.drum_report --out {' '.join(_relative(o) for o in args.out)} "
                           f"--results {_relative(args.results)} --preset {args.preset}`",
                "runs": {s: {k: v for k, v in p.items() if k != "avalanches"} for s, p in runs.items()},
                "seeds": seeds}
-    bench = args.results / "bench_drum_error.txt"
-    if bench.exists():
-        summary["bench"] = bench.read_text()
+    # the benchmarks' tables committed beside the products (bench/bench_drum_error.py, bench_polygon_drum.py)
+    benches = {path.stem: path.read_text() for path in sorted(args.results.glob("bench_*.txt"))}
+    if benches:
+        summary["bench"] = benches
     write_json(args.results / "summary.json", summary, sort_keys=True)
     # how the products were made: the command, commit, machine, date and the inputs' blobs
     from workflows.sweeps.provenance import record
