@@ -7,7 +7,10 @@ For each set, the clump model (-var model clump) runs first: the rotate
 protocol shortened to `settle` s of drop and `turns` turns at pi/30. The
 polygon model (-var model polygon) then runs the same protocol at the clump
 run's time step (-var dt_study, which the polygon model takes as given).
-Both on one core, one after the other, in this run on this machine.
+Both on one core, one after the other, in this run on this machine. The
+round set is not the same particle in the two models: the polygon model's
+are 32-gons (the study's), the clump model's one disc each (its default
+round_model disc).
 
 Prints per run: the time step, steps, the loop's wall time (the sum of
 LAMMPS's "Loop time" over the deck's runs), particle-steps per second
