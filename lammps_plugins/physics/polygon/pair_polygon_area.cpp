@@ -164,8 +164,14 @@ void PairPolygonArea::compute(int eflag, int vflag)
   if (call == 0)
     for (int k = 0; k < nplaced; k++) placed_call[k] = -1;
 
+  const int nlocal = atom->nlocal;
+  handed.clear();
+  inbox.assign(nlocal, -1);
+  done.assign(nlocal, 0);
+
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
+    done[i] = 1;
     double *old = store[i];
     const int nold = static_cast<int>(old[0]);
     int nnew = 0;
@@ -202,11 +208,28 @@ void PairPolygonArea::compute(int eflag, int vflag)
             }
           }
           // the same arithmetic from both sides: the particle of the smaller ID is "1"
-          const ContactForce c = i_first
-              ? contact(law, own[a].outline, other[b].outline, own[a].centroid, other[b].centroid, bi, bj,
-                        m_reduced, dt, xi)
-              : contact(law, other[b].outline, own[a].outline, other[b].centroid, own[a].centroid, bj, bi,
-                        m_reduced, dt, xi);
+          const Handed *given = nullptr;
+          if (j < nlocal && done[j])
+            for (int h = inbox[i]; h >= 0; h = handed[h].next)
+              if (handed[h].from == j && handed[h].own_part == a && handed[h].from_part == b) {
+                if (handed[h].xi_in == xi) given = &handed[h];
+                break;
+              }
+          const double xi_in = xi;
+          ContactForce c;
+          if (given) {
+            c = given->c;
+            xi = given->xi_out;
+          } else {
+            c = i_first ? contact(law, own[a].outline, other[b].outline, own[a].centroid, other[b].centroid, bi,
+                                  bj, m_reduced, dt, xi)
+                        : contact(law, other[b].outline, own[a].outline, other[b].centroid, own[a].centroid, bj,
+                                  bi, m_reduced, dt, xi);
+            if (j < nlocal && !done[j]) {
+              handed.push_back({i, b, a, inbox[j], xi_in, xi, c});
+              inbox[j] = static_cast<int>(handed.size()) - 1;
+            }
+          }
           if (!c.touching) continue;
           if (nnew == max_contacts)
             error->one(FLERR, "Pair polygon/area: atom {} has more than {} part contacts; raise "

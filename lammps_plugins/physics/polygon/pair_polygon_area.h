@@ -13,11 +13,12 @@
  * circumcircle it reaches. Each owned atom keeps a record of each part
  * contact (partner ID, its own part, the partner's part, the tangential
  * slip) in an internal per-atom store that follows the atom through
- * exchanges and restarts. The style uses a full neighbour list and computes
+ * exchanges and restarts. The style uses a full neighbour list and meets
  * each contact from both sides, each time with the particle of the smaller
  * ID as "1": both sides do the same arithmetic, so the two forces are exact
  * negatives and the two slip records stay equal, with no history sent
- * between ranks, and the answer does not depend on the rank count. */
+ * between ranks, and the answer does not depend on the rank count. Between
+ * two owned atoms the arithmetic is done once and handed over. */
 
 #ifndef GRANULAR_AVALANCHES_PAIR_POLYGON_AREA_H
 #define GRANULAR_AVALANCHES_PAIR_POLYGON_AREA_H
@@ -26,6 +27,7 @@
 #include "polygon_contact_law.h"
 
 #include <string>
+#include <vector>
 
 namespace LAMMPS_NS {
 
@@ -68,6 +70,18 @@ class PairPolygonArea : public Pair {
   int *placed_call;      // the force call an atom's entry was placed in
   int nplaced, call;
   const Part *parts_of(int i);
+
+  // A contact between two owned atoms is met from both sides with the same
+  // arithmetic (above): the first side hands its result to the second
+  // through the second's inbox, which takes it when its own slip record is
+  // the one the first side started from (always, unless records disagree).
+  struct Handed {
+    int from, own_part, from_part, next;
+    double xi_in, xi_out;
+    PolygonContact::ContactForce c;
+  };
+  std::vector<Handed> handed;
+  std::vector<int> inbox, done;
   void allocate();
 };
 
