@@ -102,8 +102,10 @@ $(BUILD)/test_walton_braun_law: physics/walton_braun/test_walton_braun_law.cpp p
 $(BUILD)/test_rpy_blocks: physics/rotne_prager/test_rpy_blocks.cpp physics/rotne_prager/rpy_blocks.h common/native_test.h
 $(BUILD)/test_chute_bed_profile: geometry/regions/test_chute_bed_profile.cpp geometry/regions/chute_bed_profile.h common/native_test.h
 $(BUILD)/test_polygon_overlap: physics/polygon/test_polygon_overlap.cpp physics/polygon/polygon_overlap.h \
+                               physics/polygon/test_polygon_shapes.h \
                                physics/polygon/polygon_contact_law.h common/native_test.h
 $(BUILD)/test_polygon_clip_skip: physics/polygon/test_polygon_clip_skip.cpp physics/polygon/polygon_overlap.h \
+                                 physics/polygon/test_polygon_shapes.h \
                                  common/native_test.h
 $(filter-out $(BUILD)/test_contact_law_batch,$(NATIVE_TESTS)):
 	@mkdir -p $(BUILD)

@@ -248,7 +248,7 @@ def main(argv=None) -> int:
         entry["seeds"].append(seed)
         for key in SEED_KEYS:
             entry[key].append(p.get(key))
-        entry["runs"].append(str(run))
+        entry["runs"].append(str(run.resolve()))    # (a folder of links names the runs themselves)
         models.add(facts.get("model", "clump"))
         suffix = "" if seed == 1 else f"_seed{seed}"
         (args.results / args.preset).mkdir(parents=True, exist_ok=True)
@@ -282,7 +282,7 @@ def main(argv=None) -> int:
     # how the products were made: the command, commit, machine, date and the inputs' blobs
     from workflows.sweeps.provenance import record
 
-    write_json(args.results / "provenance.json", {**record(), "runs": {f"{s}, seed {seed}": str(folder)
+    write_json(args.results / "provenance.json", {**record(), "runs": {f"{s}, seed {seed}": str(folder.resolve())
                                                                       for s, seed, folder in found}})
     write_section(args.readme, markdown(summary))
     return 0

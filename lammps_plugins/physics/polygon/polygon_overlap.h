@@ -165,6 +165,35 @@ inline double extent(const Polygon &p)
   return larger(x1 - x0, y1 - y0);
 }
 
+// The overlap's area, centroid and crossings from its corners (o.v, o.leaving,
+// o.n, each corner with the outline its leaving edge follows); fewer than 3
+// corners are no overlap.
+inline void measure_overlap(Overlap &o)
+{
+  const int n = o.n;
+  if (n < 3) {
+    o.n = 0;
+    return;
+  }
+  area_centroid(o.v, n, o.area, o.centroid);
+  // a crossing: the edge arriving at the vertex and the one leaving it belong to different outlines
+  Vec2 found[MAX_OVERLAP];
+  for (int i = 0; i < n; i++) {
+    const int arriving = o.leaving[(i + n - 1) % n];
+    if ((arriving >= 0) != (o.leaving[i] >= 0)) found[o.crossings++] = o.v[i];
+  }
+  double widest = -1.0;
+  for (int i = 0; i < o.crossings; i++)
+    for (int j = i + 1; j < o.crossings; j++) {
+      const double d = norm(found[j] - found[i]);
+      if (d > widest) {
+        widest = d;
+        o.s1 = found[i];
+        o.s2 = found[j];
+      }
+    }
+}
+
 // The overlap of convex counter-clockwise polygons p and q.
 inline Overlap overlap(const Polygon &p, const Polygon &q)
 {
@@ -213,28 +242,7 @@ inline Overlap overlap(const Polygon &p, const Polygon &q)
     o.v[o.n] = buf[cur][i];
     o.leaving[o.n++] = lab[cur][i];
   }
-  n = o.n;
-  if (n < 3) {
-    o.n = 0;
-    return o;
-  }
-  area_centroid(o.v, n, o.area, o.centroid);
-  // a crossing: the edge arriving at the vertex and the one leaving it belong to different outlines
-  Vec2 found[MAX_OVERLAP];
-  for (int i = 0; i < n; i++) {
-    const int arriving = o.leaving[(i + n - 1) % n];
-    if ((arriving >= 0) != (o.leaving[i] >= 0)) found[o.crossings++] = o.v[i];
-  }
-  double widest = -1.0;
-  for (int i = 0; i < o.crossings; i++)
-    for (int j = i + 1; j < o.crossings; j++) {
-      const double d = norm(found[j] - found[i]);
-      if (d > widest) {
-        widest = d;
-        o.s1 = found[i];
-        o.s2 = found[j];
-      }
-    }
+  measure_overlap(o);
   return o;
 }
 

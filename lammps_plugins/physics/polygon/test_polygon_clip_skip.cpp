@@ -8,6 +8,7 @@
 
 #include "native_test.h"
 #include "polygon_overlap.h"
+#include "test_polygon_shapes.h"
 
 #include <cmath>
 #include <cstdio>
@@ -63,23 +64,7 @@ static Overlap overlap_every_edge(const Polygon &p, const Polygon &q)
     o.v[o.n] = buf[cur][i];
     o.leaving[o.n++] = lab[cur][i];
   }
-  n = o.n;
-  if (n < 3) {
-    o.n = 0;
-    return o;
-  }
-  area_centroid(o.v, n, o.area, o.centroid);
-  Vec2 found[MAX_OVERLAP];
-  for (int i = 0; i < n; i++)
-    if ((o.leaving[(i + n - 1) % n] >= 0) != (o.leaving[i] >= 0)) found[o.crossings++] = o.v[i];
-  double widest = -1.0;
-  for (int i = 0; i < o.crossings; i++)
-    for (int j = i + 1; j < o.crossings; j++)
-      if (norm(found[j] - found[i]) > widest) {
-        widest = norm(found[j] - found[i]);
-        o.s1 = found[i];
-        o.s2 = found[j];
-      }
+  measure_overlap(o);    // unchanged by the skip: shared
   return o;
 }
 
@@ -90,17 +75,6 @@ static bool same_bits(const Overlap &a, const Overlap &b)
     if (a.v[i].x != b.v[i].x || a.v[i].y != b.v[i].y || a.leaving[i] != b.leaving[i]) return false;
   return a.area == b.area && a.centroid.x == b.centroid.x && a.centroid.y == b.centroid.y && a.s1.x == b.s1.x &&
          a.s1.y == b.s1.y && a.s2.x == b.s2.x && a.s2.y == b.s2.y;
-}
-
-static Polygon regular(int n, double radius, Vec2 centre, double phase)
-{
-  Polygon p;
-  p.n = n;
-  for (int i = 0; i < n; i++) {
-    const double a = phase + 2.0 * M_PI * i / n;
-    p.v[i] = {centre.x + radius * std::cos(a), centre.y + radius * std::sin(a)};
-  }
-  return p;
 }
 
 // a convex polygon: n corners at sorted random angles on an ellipse, turned

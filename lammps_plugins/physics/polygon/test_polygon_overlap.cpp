@@ -14,6 +14,7 @@
 
 #include "native_test.h"
 #include "polygon_contact_law.h"
+#include "test_polygon_shapes.h"
 
 #include <cmath>
 #include <cstdio>
@@ -25,17 +26,6 @@
 using namespace PolygonContact;
 using NativeTest::check;
 using NativeTest::close;
-
-static Polygon regular(int n, double radius, Vec2 centre, double phase)
-{
-  Polygon p;
-  p.n = n;
-  for (int i = 0; i < n; i++) {
-    const double a = phase + 2.0 * M_PI * i / n;
-    p.v[i] = {centre.x + radius * std::cos(a), centre.y + radius * std::sin(a)};
-  }
-  return p;
-}
 
 static Polygon box(double x0, double y0, double x1, double y1)
 {
