@@ -63,6 +63,10 @@ def test_the_particles_start_where_the_clump_model_puts_them(shapes):
     ({"model": "polygon", "drum_radius": 0.05}, "the fill does not fit in the drum: 40 particles"),
     ({"model": "polygon", "gamma": -1}, "drum: -var gamma must be >= 0, got -1"),
     ({"model": "polygon", "dt_study": 1e-3}, "ERROR: time-step guard: dt = 0.001 exceeds the stable bound"),
+    ({"model": "polygon", "kt_ratio": -1}, "drum: -var kt_ratio must be >= 0, got -1"),
+    # a tangential spring 12 x the default oscillates 6 x faster than the normal one: the tiny preset's dt is
+    # within the normal bound, not within this one
+    ({"model": "polygon", "kt_ratio": 4}, "ERROR: time-step guard: dt = "),
 ])
 def test_bad_input_stops_before_any_run(refused, variables, message):
     code, output = refused(DECK, variables)
