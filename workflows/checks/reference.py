@@ -16,12 +16,14 @@ standard deviation. A change at round-off (an equivalent region, another
 summation order) sends a chaotic flow along a new path, another draw,
 which passes; a change of physics moves the distribution itself.
 
-``sensitivity`` runs every seed measured once per change of the scene's
-physics (each friction coefficient alone x 1.1, the stiffness x 0.5) and
-prints, per quantity, the mean paired shift in tolerance units with its
-95 % interval, and how many of the changed draws the test flags: a change
-the reference catches has |shift| > 1 in at least one quantity. It
-writes results/reference_sensitivity/<scene>.md and assembles
+The release references (<scene>_release.yaml, workflows/checks/release_references.py)
+start every draw from one committed settled fill and tell the draws apart by
+a 1e-9 m nudge: their quantities, the mass's first travel, see a change of
+the contacts that the fills' scatter hides.
+
+``sensitivity`` (workflows/checks/reference_sensitivity.py) runs every seed
+measured once per change of the scene's physics (each friction coefficient
+alone x 1.1, the stiffness x 0.5) and writes what each reference catches to
 results/reference_sensitivity.md. tests/scenes/test_reference_values.py
 runs each deck at its test seed and compares. A commit that regenerates a
 file must say why physics moved.
@@ -39,6 +41,8 @@ from pathlib import Path
 import numpy as np
 import yaml
 
+from workflows.checks.release_references import (RELEASES, START_SEED, check_start, make_start, release_scenes,
+                                                 start_digest, start_file)
 from workflows.engines.deck_runner import PROJECT_ROOT, run_deck
 
 REFERENCE_DIR = PROJECT_ROOT / "tests" / "reference"
@@ -168,141 +172,24 @@ SCENES = {
     # the clump model, the one tests/reference/drum.yaml was made with
     "drum": ("decks/drum.in", {"shapes": "nonconvex", "model": "clump"}, "seed", drum_quantities),
 }
+# the release references: one committed fill, draws told apart by a 1e-9 m nudge
+SCENES.update(release_scenes())
 
 
-# scene -> the changes of physics the reference must see: (what, the variables that make it), and the
-# coefficients it cannot feel, with the reason. Each friction coefficient changes alone.
-# The "x 0.5" rows are diagnostics, not changes the reference must catch: they place the 10 % change on
-# the friction curve. A reference that catches x 0.5 but does not feel x 1.1 can see friction; it is the
-# flow that hardly depends on the particles' friction near the decks' mu_p (0.5-0.84).
-_HALF_BB = ("diagnostic: ball-ball friction x 0.5", {"mu_bb_factor": 0.5})
-_STUDY_001 = [("ball-ball friction x 1.1", {"mu_bb_factor": 1.1}), ("ball-wall friction x 1.1", {"mu_bw_factor": 1.1}),
-              ("side-wall friction x 1.1", {"mu_side": 0.11}), ("stiffness x 0.5", {"kn_factor": 0.5}), _HALF_BB]
-SENSITIVITY = {
-    "chute": (_STUDY_001, {}),
-    "psm": (_STUDY_001, {}),
-    "channel": ([("ball-ball friction x 1.1", {"mu_bb_factor": 1.1}), ("side-wall friction x 1.1", {"mu_side": 0.11}),
-                 ("stiffness x 0.5", {"kn_factor": 5e-4}), _HALF_BB],
-                {"ball-wall friction": "CS4's is infinite (Table 1: no ball-wall sliding; 1e6 in the deck), "
-                                       "so x 1.1 changes nothing"}),
-    "bidisperse": ([("friction x 1.1 (discs and walls: one coefficient, Table 1)", {"mu": 0.55}),
-                    ("stiffness x 0.5", {"kL": 0.05}), ("diagnostic: friction x 0.5", {"mu": 0.25})], {}),
-    "bidisperse_small": ([("friction x 1.1 (discs and walls: one coefficient, Table 1)", {"mu": 0.55}),
-                          ("stiffness x 0.5", {"kL": 0.05}), ("diagnostic: friction x 0.5", {"mu": 0.25})], {}),
-    "heap": ([("friction x 1.1 (discs and walls)", {"mu": 0.77}), ("stiffness x 0.5", {"kn": 5e3}),
-              ("diagnostic: friction x 0.5", {"mu": 0.35})], {}),
-    "drum": ([("friction x 1.1 (particles and drum: one coefficient, Table 1)", {"mu": 0.55}),
-              ("stiffness x 0.5", {"k_scale": 0.005}), ("diagnostic: friction x 0.5", {"mu": 0.25})], {}),
-}
-
-
-def measure(scene: str, seed: int, out: Path, extra: dict | None = None) -> dict:
+def measure(scene: str, seed: int, out: Path, extra: dict | None = None, nprocs: int = 1) -> dict:
     deck, variables, seed_variable, quantities = SCENES[scene]
     if scene == "heap":    # two runs (free and retarded rotation), made by workflows.checks.validation
         return {k: float(v) for k, v in quantities(out, seed, extra or {}).items()}
-    run_deck(deck, out, {**variables, seed_variable: seed, **(extra or {})}, timeout=1800)
+    run_deck(deck, out, {**variables, seed_variable: seed, **(extra or {})}, nprocs=nprocs, timeout=1800)
     return {k: float(v) for k, v in quantities(out).items()}
-
-
-def sensitivity(scene: str, jobs: int = 2) -> str:
-    """What the reference catches: each change of SENSITIVITY[scene], run at every seed measured.
-
-    Each seed is run as it is and once per change, so each change has n paired
-    shifts (changed - unchanged, the same seed). A cell gives their mean in
-    tolerance units with its 95 % interval (Student's t over the n pairs), and
-    in how many of the n changed draws the one-draw test flags that quantity.
-    A change is felt when some quantity's interval excludes 0, and caught in
-    k of n draws when the test would flag k of them in some quantity. One draw
-    (the test seed alone) tells a caught change from chaos no better than the
-    test does; n pairs measure the effect.
-    """
-    from concurrent.futures import ThreadPoolExecutor
-
-    from scipy import stats
-
-    reference = load(scene)
-    changes, unfelt = SENSITIVITY[scene]
-    names = list(reference["quantities"])
-    seeds = reference["seeds_measured"]
-    plan = [("none", {})] + list(changes)
-    with tempfile.TemporaryDirectory() as tmp, ThreadPoolExecutor(jobs) as pool:
-        futures = {(k, seed): pool.submit(_measure_or_why, scene, seed, Path(tmp) / f"change{k}_seed{seed}",
-                                          variables)
-                   for k, (_, variables) in enumerate(plan) for seed in seeds}
-        values = {key: future.result() for key, future in futures.items()}
-    failed = {key: why for key, why in values.items() if isinstance(why, str)}
-    rows = []
-    for k, (what, _) in enumerate(plan[1:], start=1):
-        paired = [seed for seed in seeds if (k, seed) not in failed and (0, seed) not in failed]
-        if len(paired) < 3:
-            rows.append(f"| {what} | " + " | ".join("-" for _ in names) + " | runs failed | - |")
-            continue
-        t95 = float(stats.t.ppf(0.975, len(paired) - 1))
-        cells, felt, flagged = [], False, set()
-        for name in names:
-            q = reference["quantities"][name]
-            shifts = np.array([values[(k, seed)][name] - values[(0, seed)][name] for seed in paired]) / q["tolerance"]
-            half = t95 * float(np.std(shifts, ddof=1)) / math.sqrt(len(paired))
-            mean = float(np.mean(shifts))
-            felt |= abs(mean) > half
-            hits = [seed for seed in paired if abs(values[(k, seed)][name] - q["reference"]) > q["tolerance"]]
-            flagged.update(hits)
-            cells.append(f"{mean:+.2f} [{mean - half:+.2f}, {mean + half:+.2f}] {len(hits)}/{len(paired)}")
-        rows.append(f"| {what} | " + " | ".join(cells) + f" | {'yes' if felt else 'no'} | "
-                    f"{len(flagged)}/{len(paired)} |")
-    unchanged = sum(any(abs(values[(0, seed)][n] - reference["quantities"][n]["reference"]) >
-                        reference["quantities"][n]["tolerance"] for n in names)
-                    for seed in seeds if (0, seed) not in failed)
-    lines = [f"## {scene}", "", f"`{reference['deck']}`, preset {reference['preset']}, seeds "
-             f"{', '.join(map(str, seeds))}, each run unchanged and once per change. A cell: the mean shift "
-             "(changed - unchanged, same seed) in units of the quantity's tolerance, its 95 % interval, and in "
-             "how many draws the one-draw test flags the quantity. Felt: some interval excludes 0. Caught: draws "
-             "flagged in some quantity.", "",
-             "| change | " + " | ".join(names) + " | felt | caught |", "|---" * (len(names) + 3) + "|", *rows, "",
-             f"Unchanged, the test flags {unchanged} of the {len(seeds)} seeds measured (their own reference: "
-             "the 99 % bound expects about 1 % of quantities)."]
-    for (k, seed), why in sorted(failed.items()):
-        lines += ["", f"Failed, left out of the pairs: {plan[k][0]}, seed {seed}: {why}"]
-    for what, why in unfelt.items():
-        lines += ["", f"Not felt: {what}: {why}."]
-    from workflows.sweeps.provenance import record
-
-    made = record()
-    lines += ["", f"Made by `python -m workflows.checks.reference sensitivity {scene}` at commit "
-              f"{made['written_at_commit']} (inputs {'dirty' if made['tree_dirty'] else 'clean'}), "
-              f"{made['written'][:10]}, on {made['machine']['cpu']} ({made['machine']['cores']} cores)."]
-    return "\n".join(lines) + "\n"
-
-
-def _measure_or_why(scene: str, seed: int, out: Path, variables: dict):
-    """The run's quantities, or the deck's last ERROR line when it stopped (a ball that left the box)."""
-    from workflows.engines.deck_runner import DeckError
-
-    try:
-        return measure(scene, seed, out, variables)
-    except DeckError as error:
-        errors = [line.strip() for line in str(error).splitlines() if line.startswith("ERROR")]
-        return errors[-1] if errors else str(error).splitlines()[0]
-
-
-def write_sensitivity(scene: str, text: str) -> Path:
-    from postprocess.io.output import write_atomic
-
-    SENSITIVITY_DIR.mkdir(parents=True, exist_ok=True)
-    write_atomic(SENSITIVITY_DIR / f"{scene}.md", text.encode())
-    parts = [p.read_text() for p in sorted(SENSITIVITY_DIR.glob("*.md"))]
-    head = ("# What each scene reference catches\n\nWritten by `python -m workflows.checks.reference sensitivity "
-            "SCENE` (workflows/checks/reference.py): every seed measured, run unchanged and once per change of "
-            "physics; each quantity's paired shift in units of its tolerance.\n\n")
-    path = SENSITIVITY_DIR.parent / "reference_sensitivity.md"
-    write_atomic(path, (head + "\n".join(parts)).encode())
-    return path
 
 
 def make(scene: str, seeds: list[int]) -> Path:
     from importlib import metadata
 
     deck, variables, seed_variable, _ = SCENES[scene]
+    if scene in RELEASES and RELEASES[scene][2] is not None and not start_file(scene).is_file():
+        print(f"{scene}: start written: {make_start(scene)}")
     values = {}
     with tempfile.TemporaryDirectory() as tmp:
         for seed in seeds:
@@ -323,6 +210,8 @@ def make(scene: str, seeds: list[int]) -> Path:
               "reference_rule": "the mean over the seeds measured",
               "tolerance_rule": f"the two-sided {100 * PREDICTION:g} % prediction bound on one draw: "
                                 f"t(n - 1) s sqrt(1 + 1/n) over the n seeds measured (the test seed not among them)",
+              **({"start_sha256": start_digest(scene), "start_seed": START_SEED}
+                 if scene in RELEASES and RELEASES[scene][2] is not None else {}),
               "quantities": quantities}
     REFERENCE_DIR.mkdir(parents=True, exist_ok=True)
     path = REFERENCE_DIR / f"{scene}.yaml"
@@ -345,7 +234,10 @@ def _tree_dirty() -> bool | None:
 
 
 def load(scene: str) -> dict:
-    return yaml.safe_load((REFERENCE_DIR / f"{scene}.yaml").read_text())
+    """The reference of SCENE; a release reference whose start file has changed is refused."""
+    reference = yaml.safe_load((REFERENCE_DIR / f"{scene}.yaml").read_text())
+    check_start(scene, reference)
+    return reference
 
 
 def compare(reference: dict, measured: dict) -> list[str]:
@@ -380,9 +272,11 @@ def main(argv=None) -> int:
             print(f"{scene}: {make(scene, args.seeds)}")
             continue
         if args.action == "sensitivity":
-            text = sensitivity(scene, args.jobs)
+            from workflows.checks.reference_sensitivity import sensitivity, write_sensitivity
+
+            text, verdicts = sensitivity(scene, args.jobs)
             print(text)
-            print(f"written: {write_sensitivity(scene, text)}")
+            print(f"written: {write_sensitivity(scene, text, verdicts)}")
             continue
         reference = load(scene)
         with tempfile.TemporaryDirectory() as tmp:

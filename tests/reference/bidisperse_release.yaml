@@ -1,0 +1,82 @@
+deck: decks/bidisperse.in
+preset: tiny
+variables:
+  ratio: 3
+  vs: 0.6
+  t_end: 0.15
+  start_in: tests/reference/starts/bidisperse_release.data
+  mass_centre_log: 1
+seed_variable: nudge
+seed: 1
+seeds_measured:
+- 11
+- 12
+- 13
+- 14
+- 15
+- 16
+- 17
+- 18
+lammps_version: 2025.7.22.4.0
+plugin_version: 0.1.0
+git_revision: 8b87e3f8fc50
+tree_dirty: true
+made: '2026-12-24'
+reference_rule: the mean over the seeds measured
+tolerance_rule: 'the two-sided 99 % prediction bound on one draw: t(n - 1) s sqrt(1
+  + 1/n) over the n seeds measured (the test seed not among them)'
+start_sha256: 35297dcd22dd09417da63008f9329c9cef0ee3c9ceab0140d44e9019141883c7
+start_seed: 1
+quantities:
+  drop:
+    reference: 0.00046024278037393174
+    tolerance: 3.160812718403647e-07
+    scatter: 8.515665189528896e-08
+    values:
+    - 0.00046026031627377506
+    - 0.00046010102721538715
+    - 0.00046036146230221675
+    - 0.0004602774779698393
+    - 0.0004602446732917542
+    - 0.0004603227539945465
+    - 0.000460151855961044
+    - 0.0004602226759828909
+  speed:
+    reference: 0.05487959600333518
+    tolerance: 8.001465863319244e-05
+    scatter: 2.1557052058397226e-05
+    values:
+    - 0.054892546370826065
+    - 0.05486471664234313
+    - 0.054890166669235796
+    - 0.05488790249179747
+    - 0.054892526836429346
+    - 0.05489308362728752
+    - 0.05483151527873565
+    - 0.05488431011002648
+  kinetic_energy:
+    reference: 1.21355919150567
+    tolerance: 0.0011905856187992391
+    scatter: 0.0003207601782329852
+    values:
+    - 1.2136743385714122
+    - 1.213712233190542
+    - 1.2137110935485147
+    - 1.2136727772076175
+    - 1.213658856728876
+    - 1.2137411354203131
+    - 1.2127826509928399
+    - 1.213520446385244
+  travel:
+    reference: 0.002730440725304817
+    tolerance: 2.7331898180930533e-07
+    scatter: 7.363590147177312e-08
+    values:
+    - 0.002730528171326796
+    - 0.0027304133572840783
+    - 0.0027303649392536045
+    - 0.0027304815483262246
+    - 0.0027303914640981475
+    - 0.0027304931184062298
+    - 0.002730335554588237
+    - 0.0027305176491552174

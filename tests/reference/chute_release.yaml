@@ -1,0 +1,81 @@
+deck: decks/chute.in
+preset: tiny
+variables:
+  dam: 1
+  t_flow: 0.12
+  start_in: tests/reference/starts/chute_release.data
+  mass_centre_log: 1
+seed_variable: nudge
+seed: 1
+seeds_measured:
+- 11
+- 12
+- 13
+- 14
+- 15
+- 16
+- 17
+- 18
+lammps_version: 2025.7.22.4.0
+plugin_version: 0.1.0
+git_revision: 8b87e3f8fc50
+tree_dirty: true
+made: '2026-12-24'
+reference_rule: the mean over the seeds measured
+tolerance_rule: 'the two-sided 99 % prediction bound on one draw: t(n - 1) s sqrt(1
+  + 1/n) over the n seeds measured (the test seed not among them)'
+start_sha256: 38f23636c887da64567a0a71c5e85e7708c48038434a648e3ad5e6effca2a448
+start_seed: 1
+quantities:
+  drop:
+    reference: 0.013637031451999071
+    tolerance: 6.406833310198084e-06
+    scatter: 1.7260892136096723e-06
+    values:
+    - 0.013636941387880297
+    - 0.013635771999900737
+    - 0.013635282609053112
+    - 0.013640597551968225
+    - 0.013637250804078516
+    - 0.013636136391198095
+    - 0.01363827888721092
+    - 0.013635991984702667
+  speed:
+    reference: 0.31578458118426694
+    tolerance: 0.000590716702369093
+    scatter: 0.00015914722279965828
+    values:
+    - 0.31559322232121406
+    - 0.31577448961151194
+    - 0.3156426930001796
+    - 0.3160837714544859
+    - 0.3157579468480946
+    - 0.31568054845718135
+    - 0.3159173503849729
+    - 0.3158266273964953
+  kinetic_energy:
+    reference: 0.007980144456627336
+    tolerance: 2.088620576653014e-05
+    scatter: 5.627031755212808e-06
+    values:
+    - 0.00797351050395707
+    - 0.007978217204498305
+    - 0.007980632530380448
+    - 0.007992714602444015
+    - 0.007977313156901344
+    - 0.007977525815720579
+    - 0.007981037105689643
+    - 0.007980204733427285
+  travel:
+    reference: 0.011865119115506523
+    tolerance: 1.6692768681799212e-06
+    scatter: 4.4972619969793055e-07
+    values:
+    - 0.011865182453503584
+    - 0.011865178540223384
+    - 0.011865428674957719
+    - 0.01186406091758898
+    - 0.011865535706524433
+    - 0.011865137823453567
+    - 0.011865197597977904
+    - 0.011865231209822615

@@ -1,0 +1,80 @@
+deck: decks/psm.in
+preset: tiny
+variables:
+  t_flow: 0.12
+  start_in: tests/reference/starts/psm_release.data
+  mass_centre_log: 1
+seed_variable: nudge
+seed: 1
+seeds_measured:
+- 11
+- 12
+- 13
+- 14
+- 15
+- 16
+- 17
+- 18
+lammps_version: 2025.7.22.4.0
+plugin_version: 0.1.0
+git_revision: 8b87e3f8fc50
+tree_dirty: true
+made: '2026-12-24'
+reference_rule: the mean over the seeds measured
+tolerance_rule: 'the two-sided 99 % prediction bound on one draw: t(n - 1) s sqrt(1
+  + 1/n) over the n seeds measured (the test seed not among them)'
+start_sha256: 2b8e9ade9489447f8a296f07eda16ac9979f53d531a3eb89c8c1efda1bc796d4
+start_seed: 1
+quantities:
+  drop:
+    reference: 0.018401838402930887
+    tolerance: 4.043785488886434e-06
+    scatter: 1.0894515553273209e-06
+    values:
+    - 0.018402761309737947
+    - 0.018402679356212648
+    - 0.018399325817255452
+    - 0.018401953744904942
+    - 0.01840230102941387
+    - 0.01840214420444064
+    - 0.018401540309084474
+    - 0.01840200145239712
+  speed:
+    reference: 0.4311937141115051
+    tolerance: 0.00033550054438458057
+    scatter: 9.038847161835918e-05
+    values:
+    - 0.43120361921995587
+    - 0.4311585123826355
+    - 0.4311007829949405
+    - 0.43129115453619654
+    - 0.43131482623148776
+    - 0.4310561183021945
+    - 0.43117095448697246
+    - 0.4312537447376578
+  kinetic_energy:
+    reference: 0.012873232248271669
+    tolerance: 2.1869347049946188e-05
+    scatter: 5.891903569820132e-06
+    values:
+    - 0.01287504748494944
+    - 0.012872708716481492
+    - 0.012862717892538065
+    - 0.012878607895540631
+    - 0.012881700647874195
+    - 0.012868102930560819
+    - 0.01287252950129022
+    - 0.012874442916938504
+  travel:
+    reference: 0.014187304335365745
+    tolerance: 1.3137292832151144e-06
+    scatter: 3.539367789936564e-07
+    values:
+    - 0.014187206750237852
+    - 0.014186838472123882
+    - 0.014188073800688185
+    - 0.014187359138382837
+    - 0.014187088759444806
+    - 0.014187283762958539
+    - 0.014187355507369916
+    - 0.014187228491719946
