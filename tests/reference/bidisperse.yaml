@@ -16,9 +16,9 @@ seeds_measured:
 - 18
 lammps_version: 2025.7.22.4.0
 plugin_version: 0.1.0
-git_revision: 3cf7093067be
-tree_dirty: true
-made: '2026-12-19'
+git_revision: c29190e3b9a4
+tree_dirty: false
+made: '2026-12-24'
 reference_rule: the mean over the seeds measured
 tolerance_rule: 'the two-sided 99 % prediction bound on one draw: t(n - 1) s sqrt(1
   + 1/n) over the n seeds measured (the test seed not among them)'

@@ -16,9 +16,9 @@ seeds_measured:
 - 18
 lammps_version: 2025.7.22.4.0
 plugin_version: 0.1.0
-git_revision: 6a6677a5f204
-tree_dirty: true
-made: '2026-12-19'
+git_revision: c29190e3b9a4
+tree_dirty: false
+made: '2026-12-24'
 reference_rule: the mean over the seeds measured
 tolerance_rule: 'the two-sided 99 % prediction bound on one draw: t(n - 1) s sqrt(1
   + 1/n) over the n seeds measured (the test seed not among them)'
@@ -64,11 +64,11 @@ quantities:
     - 0.1357221074100004
   travel_cm:
     reference: 0.3885662288786599
-    tolerance: 0.05111162457313008
-    scatter: 0.013770176246870275
+    tolerance: 0.05111162457313005
+    scatter: 0.013770176246870266
     values:
     - 0.3959518515569784
-    - 0.3733375603996685
+    - 0.37333756039966853
     - 0.4082985289628046
     - 0.3846869690118261
     - 0.38569175043411275

@@ -3,8 +3,8 @@ preset: tiny
 variables:
   dam: 1
   t_flow: 0.12
-  start_in: tests/reference/starts/chute_release.data
   mass_centre_log: 1
+  start_in: tests/reference/starts/chute_release.data
 seed_variable: nudge
 seed: 1
 seeds_measured:
@@ -18,8 +18,8 @@ seeds_measured:
 - 18
 lammps_version: 2025.7.22.4.0
 plugin_version: 0.1.0
-git_revision: 8b87e3f8fc50
-tree_dirty: true
+git_revision: c29190e3b9a4
+tree_dirty: false
 made: '2026-12-24'
 reference_rule: the mean over the seeds measured
 tolerance_rule: 'the two-sided 99 % prediction bound on one draw: t(n - 1) s sqrt(1
