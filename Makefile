@@ -10,7 +10,7 @@ FASTPARSE := postprocess/io/_native/libgafastparse.so
 
 SWEEP   ?= workflows/sweeps/bidisperse_coarse.toml
 
-.PHONY: setup plugins liggghts test demo validate bench bench-scenes sweep study000 study002 study002-clump crosscheck scorecard clean
+.PHONY: setup plugins liggghts test demo validate bench bench-scenes sweep study000 study002 study002-fraying study002-clump crosscheck scorecard clean
 
 MPI_PTH := $(VENV)/.mpi_pth
 
@@ -103,6 +103,20 @@ study002: setup
 	    '$(DRUM_RUN) -var preset $$0 -var shapes $$1 -var seed $$2 -var out out/drum_polygon/seed$$2/$$0_$$1' && \
 	  $(VPY) -m workflows.reports.drum_report --preset paper --results results/002_drum/polygon_paper \
 	    --readme docs/study_002_polygon_paper.md --out out/drum_polygon/seed1; fi
+
+# Study 002's cycles against the drum's speed (section 3.2, Fig. 4): the rotate
+# protocol, 5 turns at each omega = pi/N of Table 1 (N = 20 30 50 70), seed 1
+# of each set at DRUM_PRESET (small: 2-7 M steps a run, the round set's about
+# 3.5 x the others' cost), resumed like study002; then the report
+# (results/002_drum/polygon_fraying/, docs/study_002_fraying.md)
+FRAYING_OMEGAS ?= 20 30 50 70
+FRAYING_SHAPES ?= round convex nonconvex
+study002-fraying: setup
+	@for s in $(FRAYING_SHAPES); do for n in $(FRAYING_OMEGAS); do \
+	  echo "$$s $$n $$(awk "BEGIN { printf \"%.17g\", atan2(0, -1) / $$n }")"; done; done | \
+	  xargs -r -P $(NP) -L 1 sh -c '$(DRUM_RUN) -var preset $(DRUM_PRESET) -var protocol rotate -var shapes $$0 \
+	    -var omega $$2 -var seed 1 -var out out/drum_polygon/fraying/$(DRUM_PRESET)_$$0_omega$$1'
+	$(VPY) -m workflows.reports.drum_fraying --preset $(DRUM_PRESET) --out out/drum_polygon/fraying
 
 # Study 002 with the clump model (-var model clump, the second model): seed 1
 # of each set at DRUM_PRESET (results/002_drum/, docs/study_002.md)
