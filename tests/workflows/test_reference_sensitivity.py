@@ -38,3 +38,12 @@ def test_seven_of_eight_draws_is_caught_and_six_is_not(tmp_path, monkeypatch):
     text = reference_sensitivity.summary()
     assert "| heap | friction x 1.1 | heap 7/8 | caught |" in text
     assert "| heap | stiffness x 0.5 | heap 6/8 | not caught |" in text
+
+
+def test_a_change_the_scene_cannot_feel_shows_its_reason_not_a_miss(tmp_path, monkeypatch):
+    monkeypatch.setattr(reference_sensitivity, "SENSITIVITY_DIR", tmp_path)
+    _write(tmp_path, "psm", {"side-wall friction x 1.1": _verdict(0)}, {"side-wall friction x 1.1": "few balls"})
+    _write(tmp_path, "psm_release", {"side-wall friction x 1.1": _verdict(0, untouched=True)},
+           {"side-wall friction x 1.1": "few balls"})
+    rows = [line for line in reference_sensitivity.summary().splitlines() if line.startswith("| psm")]
+    assert rows == ["| psm | side-wall friction x 1.1 | psm 0/8, psm_release 0/8 | not felt: few balls |"]

@@ -32,7 +32,10 @@ _STUDY_001 = [("ball-ball friction x 1.1", {"mu_bb_factor": 1.1}), ("ball-wall f
               ("side-wall friction x 1.1", {"mu_side": 0.11}), ("stiffness x 0.5", {"kn_factor": 0.5}), _HALF_BB]
 SENSITIVITY = {
     "chute": (_STUDY_001, {}),
-    "psm": (_STUDY_001, {}),
+    "psm": (_STUDY_001, {"side-wall friction x 1.1":
+                         "few balls of the tiny PSM reach its side walls, and only late in the flow: x 1.1 moves "
+                         "the stock quantities by under 0.005 tolerance (+0.00 in every cell) and leaves the "
+                         "release's first 0.12 s untouched, to the last bit"}),
     "channel": ([("ball-ball friction x 1.1", {"mu_bb_factor": 1.1}), ("side-wall friction x 1.1", {"mu_side": 0.11}),
                  ("stiffness x 0.5", {"kn_factor": 5e-4}), _HALF_BB],
                 {"ball-wall friction": "CS4's is infinite (Table 1: no ball-wall sliding; 1e6 in the deck), "
@@ -160,7 +163,11 @@ CAUGHT_SHARE = 7 / 8    # a change is caught when the one-draw test flags at lea
 
 
 def summary() -> str:
-    """One row per scene and change (diagnostics left out): each reference's flagged draws, and the verdict."""
+    """One row per scene and change (diagnostics left out): each reference's flagged draws, and the verdict.
+
+    Caught when some reference flags CAUGHT_SHARE of its draws; else untouched when every shift is exactly
+    0, or not felt with the scene's stated reason (SENSITIVITY's second item), or not caught.
+    """
     found = {p.stem: json.loads(p.read_text()) for p in sorted(SENSITIVITY_DIR.glob("*.json"))}
     families: dict[str, list[str]] = {}
     for reference in found:
@@ -178,13 +185,17 @@ def summary() -> str:
                 cells.append(f"{r} {v['caught']}/{v['n']}")
                 if v["n"] and v["caught"] >= CAUGHT_SHARE * v["n"]:
                     verdict = "caught"
+            reasons = [found[r]["not_felt"][what] for r in references if what in found[r]["not_felt"]]
             if verdict != "caught" and all(found[r]["changes"].get(what, {"untouched": True})["untouched"]
                                            for r in references):
                 verdict = "untouched (no ball meets it)"
+            elif verdict != "caught" and reasons:
+                verdict = f"not felt: {reasons[0]}"
             rows.append(f"| {family} | {what} | {', '.join(cells)} | {verdict} |")
         for r in references:
             for what, why in found[r]["not_felt"].items():
-                rows.append(f"| {family} | {what} | - | not felt: {why} |")
+                if what not in changes:
+                    rows.append(f"| {family} | {what} | - | not felt: {why} |")
     rows = list(dict.fromkeys(rows))
     return ("## Summary\n\nPer scene and change (the x 0.5 diagnostics left out): in how many of the changed "
             "draws each of the scene's references flags some quantity. Caught: some reference flags at least "
