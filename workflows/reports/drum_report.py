@@ -178,8 +178,9 @@ def markdown(summary: dict) -> str:
         shares = ", ".join(f"{s} {_fmt(v, 2)}" for s, v in f["bulk_slide_share"].items())
         lines.append(f"- ball-bearing sliding (share of avalanche frames with over half of the filling "
                      f"moving): {shares}; the study sees it for round particles only.")
-    lines.append("- fraying of the energy-height cycles with omega (Figs. 4-6): not measured here; it "
-                 "needs the rotate protocol at the four omegas (5 turns each, 200-700 s of drum time).")
+    lines.append("- fraying of the energy-height cycles with omega (Figs. 4-6): not from these repose runs; "
+                 "`make study002-fraying` runs the rotate protocol at the four omegas "
+                 "([study_002_fraying.md](study_002_fraying.md)).")
     for name, table in (summary.get("bench") or {}).items():
         lines += ["", f"`{name}.txt` (made by the command on its last line; the scene and settings are in "
                   "that bench's header):", "", "```",
