@@ -11,7 +11,6 @@ import shutil
 
 import pytest
 
-from workflows.checks import reference as reference_module
 from workflows.checks import release_references
 from workflows.checks.reference import compare, load, measure
 from workflows.checks.reference_sensitivity import SENSITIVITY
@@ -59,10 +58,10 @@ def test_a_release_reference_names_a_missing_start(tmp_path, monkeypatch):
 
 
 def test_every_release_reference_records_its_start():
-    for scene, (_, _, settle, _, _, _) in RELEASES.items():
-        reference = reference_module.load(scene)
+    for scene in RELEASES:
+        reference = load(scene)
         assert reference["seed_variable"] == "nudge"
-        if settle is not None:
+        if release_references.has_start_file(scene):
             assert reference["start_sha256"] == release_references.start_digest(scene)
 
 

@@ -41,8 +41,8 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from workflows.checks.release_references import (RELEASES, START_SEED, check_start, make_start, release_scenes,
-                                                 start_digest, start_file)
+from workflows.checks.release_references import (START_SEED, check_start, has_start_file, make_start,
+                                                 release_scenes, start_digest, start_file)
 from workflows.engines.deck_runner import PROJECT_ROOT, run_deck
 
 REFERENCE_DIR = PROJECT_ROOT / "tests" / "reference"
@@ -188,7 +188,7 @@ def make(scene: str, seeds: list[int]) -> Path:
     from importlib import metadata
 
     deck, variables, seed_variable, _ = SCENES[scene]
-    if scene in RELEASES and RELEASES[scene][2] is not None and not start_file(scene).is_file():
+    if has_start_file(scene) and not start_file(scene).is_file():
         print(f"{scene}: start written: {make_start(scene)}")
     values = {}
     with tempfile.TemporaryDirectory() as tmp:
@@ -211,7 +211,7 @@ def make(scene: str, seeds: list[int]) -> Path:
               "tolerance_rule": f"the two-sided {100 * PREDICTION:g} % prediction bound on one draw: "
                                 f"t(n - 1) s sqrt(1 + 1/n) over the n seeds measured (the test seed not among them)",
               **({"start_sha256": start_digest(scene), "start_seed": START_SEED}
-                 if scene in RELEASES and RELEASES[scene][2] is not None else {}),
+                 if has_start_file(scene) else {}),
               "quantities": quantities}
     REFERENCE_DIR.mkdir(parents=True, exist_ok=True)
     path = REFERENCE_DIR / f"{scene}.yaml"

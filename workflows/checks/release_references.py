@@ -55,6 +55,11 @@ def release_quantities(out: Path, t_check: float, flow_axis: int | None, up_axis
     return quantities
 
 
+def has_start_file(scene: str) -> bool:
+    """Whether SCENE is a release reference that starts from a committed fill (the drum's does not)."""
+    return scene in RELEASES and RELEASES[scene][2] is not None
+
+
 def start_file(scene: str) -> Path:
     return START_DIR / f"{scene}.data"
 
@@ -98,7 +103,7 @@ def release_scenes() -> dict:
     scenes = {}
     for scene, (deck, flow, _, t_check, flow_axis, up_axis) in RELEASES.items():
         variables = {**flow, "mass_centre_log": 1}
-        if RELEASES[scene][2] is not None:
+        if has_start_file(scene):
             variables["start_in"] = _start_relative(scene)
         scenes[scene] = (deck, variables, "nudge",
                          partial(release_quantities, t_check=t_check, flow_axis=flow_axis, up_axis=up_axis))
@@ -126,7 +131,7 @@ def make_start(scene: str) -> Path:
 
 def check_start(scene: str, reference: dict) -> None:
     """Refuse a release reference whose start file is not the one it was made from."""
-    if scene not in RELEASES or RELEASES[scene][2] is None:
+    if not has_start_file(scene):
         return
     path = start_file(scene)
     if not path.is_file():

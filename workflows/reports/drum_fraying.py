@@ -77,9 +77,14 @@ def _turns(folder: Path) -> float:
     return float(str(variables.get("turns", "nan")).split()[0])
 
 
-def measure(found: dict) -> dict:
+def read_runs(found: dict) -> tuple[dict, dict]:
+    """Each run's energy log and the mask of its rotation's rows, read once for the measures and the figure."""
     logs = {key: read_energy(folder / "energy.txt") for key, folder in found.items()}
     rows = {key: rotation_rows(logs[key], read_stages(found[key] / "stages.txt")) for key in found}
+    return logs, rows
+
+
+def measure(found: dict, logs: dict, rows: dict) -> dict:
     sets = {}
     for shape in SHAPES:
         keys = [(shape, n) for n in DIVISORS if (shape, n) in found]
@@ -118,7 +123,7 @@ def markdown(sets: dict, preset: str, products: str) -> str:
     return "\n".join(lines)
 
 
-def plot(found: dict, sets: dict, path: Path) -> None:
+def plot(logs: dict, rows: dict, sets: dict, path: Path) -> None:
     import matplotlib
 
     matplotlib.use("Agg")
@@ -129,11 +134,10 @@ def plot(found: dict, sets: dict, path: Path) -> None:
     for row, shape in enumerate(sets):
         for col, n in enumerate(DIVISORS):
             ax = axes[row][col]
-            if (shape, n) not in found:
+            if (shape, n) not in logs:
                 ax.set_axis_off()
                 continue
-            log = read_energy(found[shape, n] / "energy.txt")
-            mask = rotation_rows(log, read_stages(found[shape, n] / "stages.txt"))
+            log, mask = logs[shape, n], rows[shape, n]
             ax.plot(log.com_y[mask], log.e_trans[mask], lw=0.3)
             ax.set_title(f"{shape}, omega = pi/{n}", fontsize=8)
             ax.set_xlabel("h [m]", fontsize=7)
@@ -158,7 +162,8 @@ def main(argv=None) -> int:
         if not found:
             print(f"drum_fraying: no finished runs under {args.out}", file=sys.stderr)
             return 1
-        sets = measure(found)
+        logs, rows = read_runs(found)
+        sets = measure(found, logs, rows)
     except ValueError as error:
         print(f"drum_fraying: {error}", file=sys.stderr)
         return 2
@@ -168,7 +173,7 @@ def main(argv=None) -> int:
     write_json(args.results / "fraying.json", {"preset": args.preset, "sets": sets}, sort_keys=True)
     write_json(args.results / "provenance.json", {**record(), "runs": {f"{s}, pi/{n}": str(f.resolve())
                                                                       for (s, n), f in found.items()}})
-    plot(found, sets, args.results / "figures" / f"cycles_{args.preset}.png")
+    plot(logs, rows, sets, args.results / "figures" / f"cycles_{args.preset}.png")
     try:
         products = str(args.results.resolve().relative_to(PROJECT_ROOT)) + "/"
     except ValueError:
