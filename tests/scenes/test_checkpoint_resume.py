@@ -14,6 +14,7 @@ import os
 import re
 import signal
 import subprocess
+import sys
 import time
 from pathlib import Path
 
@@ -42,9 +43,11 @@ EXACT = {("channel", 1, 1), ("fronts", 1, 1), ("fronts", 2, 2), ("bidisperse", 1
          ("bidisperse_layers", 1, 1), ("bidisperse_layers", 2, 2), ("drum_polygon", 1, 1), ("drum_polygon", 2, 2)}
 
 
-def run(deck, out, variables, nprocs=1, check=True):
+def run(deck, out, variables, nprocs=1, check=True, env=None):
     proc = subprocess.run(lmp_command(deck, {"preset": "tiny", **variables, "out": out}, nprocs), cwd=PROJECT_ROOT,
-                          capture_output=True, text=True, timeout=600)
+                          capture_output=True, text=True, timeout=600, env=env,
+                          # (a stopping_env kill takes the run's process group: not this one)
+                          start_new_session=env is not None)
     if check:
         assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
     return proc
@@ -122,13 +125,24 @@ def test_killed_run_resumes_to_the_same_rows(scene, before, after, uninterrupted
     # a stop during a write leaves a partial restart under the temporary name, which a resume never reads
     (out / "checkpoint" / "next.restart").write_bytes(b"LammpS RestartT partial")
     run(deck, out, {**variables, "resume": 1}, after)
+    assert_resumed_like(whole, out, checkpoint, (scene, before, after) in EXACT)
+    restarts = sorted(p.name for p in (out / "checkpoint").glob("ckpt.*.restart"))
+    assert len(restarts) == 2
+    # the files fixes write beside a restart (fix rigid/small's bodies) go and come with it
+    companions = sorted(p.name for p in (out / "checkpoint").glob("ckpt.*.restart.*"))
+    assert companions == ([f"{r}.rigid" for r in restarts] if scene == "drum_clump" else [])
+
+
+def assert_resumed_like(whole: Path, out: Path, checkpoint: dict, exact: bool) -> None:
+    """OUT, stopped at `checkpoint` and resumed, holds the rows and frames of the uninterrupted WHOLE:
+    the same bytes up to the checkpoint, and after it too where `exact`; two segments in run.json."""
     a, b = outputs(whole), outputs(out)
     assert sorted(a) == sorted(b)
     for name in a:
         assert steps_of(name, b[name]) == steps_of(name, a[name]), f"{name}: rows missing or repeated"
         size = checkpoint["outputs"].get(name, 0)
         assert b[name][:size] == a[name][:size], f"{name}: differs before the checkpoint"
-    if (scene, before, after) in EXACT:
+    if exact:
         assert [n for n in a if a[n] != b[n]] == [], "outputs after the checkpoint differ"
     record = json.loads((out / "run.json").read_text())
     first, second = record["segments"]
@@ -136,12 +150,51 @@ def test_killed_run_resumes_to_the_same_rows(scene, before, after, uninterrupted
     assert (second["first_stage"], second["first_step"]) == (checkpoint["stage"], checkpoint["step"])
     assert second["last_step"] == json.loads((whole / "run.json").read_text())["segments"][0]["last_step"]
     assert record["wall_s"] == pytest.approx(first["wall_s"] + second["wall_s"], abs=2e-3)
-    assert sorted(p.name for p in (out / "checkpoint").glob("ckpt.*.restart")) != []
-    restarts = sorted(p.name for p in (out / "checkpoint").glob("ckpt.*.restart"))
-    assert len(restarts) == 2
-    # the files fixes write beside a restart (fix rigid/small's bodies) go and come with it
-    companions = sorted(p.name for p in (out / "checkpoint").glob("ckpt.*.restart.*"))
-    assert companions == ([f"{r}.rigid" for r in restarts] if scene == "drum_clump" else [])
+
+
+def stopping_env(**stops) -> dict:
+    """The environment under which the deck's checkpoint calls stop the run where `stops` say
+    (tests/scenes/stopping_python.py)."""
+    stub = Path(__file__).with_name("stopping_python.py")
+    return {**os.environ, "GA_PYTHON": f"{sys.executable} {stub}", **{k: str(v) for k, v in stops.items()}}
+
+
+# (scene, the stage killed at its first checkpoint: the newest is the previous stage's end)
+AFTER_A_STAGE_END = [("bidisperse", 3), ("chute", 3), ("drum_polygon", 4)]
+
+
+@pytest.mark.parametrize("scene, stage", AFTER_A_STAGE_END)
+def test_kill_after_a_stage_end_checkpoint_resumes_to_the_same_rows(scene, stage, uninterrupted, tmp_path):
+    # the deck's commands between the stages run again, after the stage's run 0; the killed segment's
+    # rows after the checkpoint are cut off, not kept below the resumed run's
+    deck, variables, _ = SCENES[scene]
+    whole = uninterrupted(scene, 1)
+    proc = run(deck, tmp_path, variables, check=False, env=stopping_env(KILL_AT_SEAL_STAGE=stage))
+    assert proc.returncode == -signal.SIGKILL, proc.stdout[-2000:]
+    checkpoint = json.loads((tmp_path / "checkpoint" / "index.json").read_text())["checkpoints"][-1]
+    assert (checkpoint["stage"], checkpoint["done"]) == (stage - 1, 1)
+    assert any(size > checkpoint["outputs"].get(name, 0) for name, size in
+               ((n, len(d)) for n, d in outputs(tmp_path).items())), "nothing written after the checkpoint"
+    run(deck, tmp_path, {**variables, "resume": 1})
+    assert_resumed_like(whole, tmp_path, checkpoint, (scene, 1, 1) in EXACT)
+
+
+@pytest.mark.parametrize("nprocs", [1, 2])
+@pytest.mark.parametrize("stage", [2, 3])
+def test_max_wall_s_stop_before_a_stage_runs_resumes_to_the_same_rows(stage, nprocs, uninterrupted, tmp_path):
+    # stopped after the commands that open the stage's outputs (bidisperse's flow: dump.flow, energy.txt),
+    # before its first run writes their rows at this step: the checkpoint must hold those rows
+    deck, variables, _ = SCENES["bidisperse"]
+    whole = uninterrupted("bidisperse", nprocs)
+    limited = {**variables, "max_wall_s": 1000}
+    # the chunks starting at step 0: stage 1's, stage 2's (after the settle's reset_timestep), stage 3's
+    proc = run(deck, tmp_path, limited, nprocs, check=False, env=stopping_env(STOP_AT_STEP0=stage))
+    assert proc.returncode == 75, proc.stdout[-2000:]
+    assert f"-var max_wall_s 1000 reached at step 0 of stage {stage}; continue with -var resume 1" in proc.stdout
+    checkpoint = json.loads((tmp_path / "checkpoint" / "index.json").read_text())["checkpoints"][-1]
+    assert (checkpoint["stage"], checkpoint["step"], checkpoint["done"]) == (stage, 0, 0)
+    run(deck, tmp_path, {**variables, "resume": 1}, nprocs)
+    assert_resumed_like(whole, tmp_path, checkpoint, ("bidisperse", nprocs, nprocs) in EXACT)
 
 
 def test_resume_on_another_rank_count_keeps_the_rows(uninterrupted, tmp_path):
