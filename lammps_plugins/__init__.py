@@ -6,6 +6,7 @@ LAMMPS then loads each ``*plugin.so`` there at start-up.
 """
 
 import os
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -38,7 +39,26 @@ def export_run_environment() -> None:
         env.setdefault("GA_PLUGIN_VERSION", "unknown")
 
 
+# what the decks' `shell` commands (through sh) can take unquoted as -var out
+_SAFE_OUT = re.compile(r"[A-Za-z0-9_./+,=:@%-]+")
+
+
+def unsafe_out_message(argv: list[str]) -> str | None:
+    """The error for an ``-var out`` (or ``-v out``) value that sh would split or expand, else None."""
+    for k in range(len(argv) - 2):
+        if argv[k] in ("-var", "-v") and argv[k + 1] == "out" and not _SAFE_OUT.fullmatch(argv[k + 2]):
+            return (f"ERROR: lmp: -var out {argv[k + 2]!r}: the decks pass the output folder to shell "
+                    "commands; use letters, digits and _ . / + , = : @ % - only")
+    return None
+
+
 def plugin_path() -> str:
-    """Entry point: the folder holding the built ``*plugin.so`` files."""
+    """Entry point: the folder holding the built ``*plugin.so`` files.
+
+    It runs before LAMMPS starts, so an output folder the decks cannot use stops here, named."""
+    message = unsafe_out_message(sys.argv[1:])
+    if message:
+        print(message, file=sys.stderr)
+        sys.exit(2)
     export_run_environment()
     return str(BUILD_DIR)

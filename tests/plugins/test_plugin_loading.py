@@ -1,9 +1,12 @@
-"""The project's styles load in fresh processes without `plugin load` or LD_LIBRARY_PATH."""
+"""The project's styles load in fresh processes without `plugin load` or LD_LIBRARY_PATH, and the
+launcher hook refuses what LAMMPS would fail on late."""
 
 import os
 import subprocess
 import sys
 from pathlib import Path
+
+import pytest
 
 from workflows.engines.lammps_env import executable
 
@@ -70,3 +73,21 @@ def test_mpi4py_finds_the_wheels_mpich():
 def test_tools_come_from_the_venv_not_debian():
     assert executable("mpirun").startswith(sys.prefix)
     assert executable("lmp").startswith(sys.prefix)
+
+
+@pytest.mark.parametrize("folder", ["out/a(b", "out/a b", "out/$HOME", "out/a;rm", "out/'q'"])
+def test_an_output_folder_sh_would_split_is_refused_before_lammps_starts(folder, tmp_path):
+    # the decks hand ${out} to `shell` commands, which sh would break with a bare "Syntax error"
+    proc = run([executable("lmp"), "-in", "decks/fronts.in", "-var", "preset", "tiny", "-var", "out",
+                str(tmp_path / folder)])
+    assert proc.returncode == 2
+    assert proc.stderr.strip() == (f"ERROR: lmp: -var out {str(tmp_path / folder)!r}: the decks pass the output "
+                                   "folder to shell commands; use letters, digits and _ . / + , = : @ % - only")
+    assert "LAMMPS (" not in proc.stdout and not (tmp_path / "out").exists()
+
+
+def test_a_plain_output_folder_passes_the_launcher_check():
+    from lammps_plugins import unsafe_out_message
+
+    assert unsafe_out_message(["-in", "d.in", "-var", "out", "/tmp/run_1/a-b.c+d,e=f:g@h%i"]) is None
+    assert unsafe_out_message(["-in", "d.in", "-v", "out", "x y"]).startswith("ERROR: lmp: -var out 'x y'")
