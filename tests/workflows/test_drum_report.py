@@ -3,6 +3,7 @@ rewritten in place between its markers."""
 
 import csv
 import json
+import shutil
 
 from postprocess.avalanches import Avalanches
 from postprocess.io.dump import Trajectory
@@ -69,3 +70,37 @@ def test_the_differences_between_sets_over_seeds_give_welch_p():
     # t = 4 / sqrt(2/3) on 4 degrees of freedom; phi_R has one non-convex seed and is left out
     assert lines == ["- angle of marginal stability, nonconvex minus convex: 4 deg (p = 0.008; 3 and 3 seeds); "
                      "the study: +3.76 deg."]
+
+
+def test_keep_products_reads_a_gone_runs_committed_product_and_leaves_it_as_it_was(tmp_path):
+    runs, results, readme = tmp_path / "drum", tmp_path / "results", tmp_path / "README.md"
+    for shape in ("round", "convex"):
+        run_deck("decks/drum.in", runs / f"tiny_{shape}", {"shapes": shape})
+    readme.write_text("# Scenes\n")
+    argv = ["--out", str(runs), "--results", str(results), "--readme", str(readme), "--preset", "tiny"]
+    assert drum_report.main(argv) == 0
+    first = json.loads((results / "summary.json").read_text())
+    product, figure = (results / "tiny" / "round.json").read_bytes(), (results / "figures" / "round_tiny.png").read_bytes()
+    # the round run's folder is gone: without the flag its row goes, with it the committed product stands
+    shutil.rmtree(runs / "tiny_round")
+    assert drum_report.main(argv) == 0
+    assert list(json.loads((results / "summary.json").read_text())["runs"]) == ["convex"]
+    assert drum_report.main(argv + ["--keep-products"]) == 0
+    summary = json.loads((results / "summary.json").read_text())
+    assert summary["runs"] == first["runs"] and summary["findings"] == first["findings"]
+    assert summary["kept"] == [f"round, seed 1: {results / 'tiny' / 'round.json'}, its run at commit "
+                               f"{first['runs']['round']['run']['git_revision']}"]
+    assert (results / "tiny" / "round.json").read_bytes() == product
+    assert (results / "figures" / "round_tiny.png").read_bytes() == figure
+    assert [r["shapes"] for r in csv.DictReader((results / "index.csv").open())] == ["round", "convex"]
+    assert "Read from committed products" in readme.read_text()
+    assert json.loads((results / "provenance.json").read_text())["runs"]["round, seed 1"].startswith("kept: ")
+    # a file there that is not a product is refused by name
+    (results / "tiny" / "round.json").write_text("{}")
+    try:
+        drum_report.main(argv + ["--keep-products"])
+    except SystemExit as stop:
+        assert str(stop) == f"drum_report: {results / 'tiny' / 'round.json'}: not a drum product (no 'run' or " \
+                            "'particles'), cannot keep it"
+    else:
+        raise AssertionError("a non-product was kept")

@@ -2,6 +2,7 @@
 write docs/study_002.md's generated section from those products.
 
     python -m workflows.reports.drum_report [--out out/drum [OUT2 ...]] [--results results/002_drum] [--preset small]
+                                            [--keep-products]
 
 Inputs: the repose-protocol runs ``<out>/<preset>_<shapes>/`` of decks/drum.in
 (``make study002``: the polygon model into results/002_drum/polygon/;
@@ -185,6 +186,9 @@ def markdown(summary: dict) -> str:
         lines += ["", f"`{name}.txt` (made by the command on its last line; the scene and settings are in "
                   "that bench's header):", "", "```",
                   *table.strip().splitlines(), "```"]
+    if summary.get("kept"):
+        lines += ["", "Read from committed products, their runs' folders gone (`--keep-products`): "
+                  + "; ".join(summary["kept"]) + "."]
     lines += ["", f"Figures: `{summary.get('products', 'results/002_drum/')}figures/` (Fig. 3, 8, 9, 10 and 4-6 panels per run).", "", END]
     return "\n".join(lines)
 
@@ -198,6 +202,29 @@ def _relative(path: Path) -> str:
 
 def write_section(readme: Path, text: str) -> None:
     replace_section(readme, text, BEGIN, END)
+
+
+def _record(run: Path, revision: str | None) -> dict:
+    record = json.loads((run / "run.json").read_text())
+    return {**record, "git_revision": revision} if revision else record
+
+
+def kept_products(results: Path, preset: str, have: set) -> list[tuple[str, int, Path, dict]]:
+    """The committed products of the sets and seeds that have no finished run: (shape, seed, path, product)."""
+    kept = []
+    for path in sorted((results / preset).glob("*.json")):
+        shape, _, seed = path.stem.partition("_seed")
+        if shape not in SHAPES or (seed and not seed.isdigit()):
+            continue
+        seed = int(seed or 1)
+        if (shape, seed) in have:
+            continue
+        p = json.loads(path.read_text())
+        if not isinstance(p.get("run"), dict) or not isinstance(p.get("particles"), dict):
+            raise SystemExit(f"drum_report: {path}: not a drum product (no 'run' or 'particles'), cannot keep it")
+        print(f"drum_report: {shape}, seed {seed}: kept from {path}", file=sys.stderr)
+        kept.append((shape, seed, path, p))
+    return kept
 
 
 def write_index(path: Path, rows: list[dict]) -> None:
@@ -218,6 +245,9 @@ def main(argv=None) -> int:
     parser.add_argument("--preset", default="small", choices=["tiny", "small", "paper"])
     parser.add_argument("--revision", help="the commit whose decks made the runs, where run.json's "
                                            "git_revision (the launcher's checkout) is not it")
+    parser.add_argument("--keep-products", action="store_true",
+                        help="a set and seed with no finished run under --out keeps its committed "
+                             "product and figure in --results (its run's folder is gone)")
     args = parser.parse_args(argv)
     found = []    # (shape, seed, folder)
     for out in args.out:
@@ -234,29 +264,34 @@ def main(argv=None) -> int:
             print(f"drum_report: {folder} and {seen[s, seed]} are both {s}, seed {seed}", file=sys.stderr)
             return 2
         seen[s, seed] = folder
+    kept = kept_products(args.results, args.preset, set(seen)) if args.keep_products else []
     found.sort(key=lambda item: (SHAPES.index(item[0]), item[1]))
     # one process per run: each analysis reads ~10,000 frames
     with ProcessPoolExecutor(max_workers=max(1, min(len(found), os.cpu_count() or 1))) as pool:
         analysed = list(pool.map(analyse, [folder for _, _, folder in found]))
     runs, seeds, rows, models = {}, {}, [], set()
-    for (shape, seed, run), (analysis, facts) in zip(found, analysed):
-        record = json.loads((run / "run.json").read_text())
-        if args.revision:
-            record = {**record, "git_revision": args.revision}
-        p = product(analysis, facts, record)
+    # (shape, seed, run folder or kept product, product, analysis or None)
+    made = [(shape, seed, run, product(analysis, facts, _record(run, args.revision)), analysis)
+            for (shape, seed, run), (analysis, facts) in zip(found, analysed)]
+    made += [(shape, seed, path, p, None) for shape, seed, path, p in kept]
+    made.sort(key=lambda item: (SHAPES.index(item[0]), item[1]))
+    for shape, seed, run, p, analysis in made:
+        facts, record = p["particles"], p["run"]
         runs.setdefault(shape, p)    # the lowest seed's
         entry = seeds.setdefault(shape, {"seeds": [], "runs": [], **{key: [] for key in SEED_KEYS}})
         entry["seeds"].append(seed)
         for key in SEED_KEYS:
             entry[key].append(p.get(key))
-        entry["runs"].append(str(run.resolve()))    # (a folder of links names the runs themselves)
+        # (a folder of links names the runs themselves)
+        entry["runs"].append(str(run.resolve()) if analysis is not None else f"kept: {_relative(run)}")
         models.add(facts.get("model", "clump"))
         suffix = "" if seed == 1 else f"_seed{seed}"
         (args.results / args.preset).mkdir(parents=True, exist_ok=True)
         (args.results / "figures").mkdir(parents=True, exist_ok=True)
-        write_json(args.results / args.preset / f"{shape}{suffix}.json", p, sort_keys=True)
-        drum_avalanches_plot(analysis.results, args.results / "figures" / f"{shape}_{args.preset}{suffix}.png",
-                             read_energy(run / "energy.txt"))
+        if analysis is not None:    # (a kept product stands as committed, its figure too)
+            write_json(args.results / args.preset / f"{shape}{suffix}.json", p, sort_keys=True)
+            drum_avalanches_plot(analysis.results, args.results / "figures" / f"{shape}_{args.preset}{suffix}.png",
+                                 read_energy(run / "energy.txt"))
         rows.append({**{k: p.get(k) for k in INDEX_COLUMNS}, "shapes": shape, "preset": args.preset,
                      "seed": seed, "status": "ok",
                      # (the polygon model has no discs: its count of convex parts stands there)
@@ -275,6 +310,9 @@ def main(argv=None) -> int:
                           f"--results {_relative(args.results)} --preset {args.preset}`",
                "runs": {s: {k: v for k, v in p.items() if k != "avalanches"} for s, p in runs.items()},
                "seeds": seeds}
+    if kept:
+        summary["kept"] = [f"{s}, seed {seed}: {_relative(path)}, its run at commit {p['run'].get('git_revision')}"
+                           for s, seed, path, p in kept]
     # the benchmarks' tables committed beside the products (bench/bench_drum_error.py, bench_polygon_drum.py)
     benches = {path.stem: path.read_text() for path in sorted(args.results.glob("bench_*.txt"))}
     if benches:
@@ -283,8 +321,10 @@ def main(argv=None) -> int:
     # how the products were made: the command, commit, machine, date and the inputs' blobs
     from workflows.sweeps.provenance import record
 
-    write_json(args.results / "provenance.json", {**record(), "runs": {f"{s}, seed {seed}": str(folder.resolve())
-                                                                      for s, seed, folder in found}})
+    runs_from = {f"{s}, seed {seed}": str(folder.resolve()) for s, seed, folder in found}
+    runs_from.update({f"{s}, seed {seed}": f"kept: {_relative(path)} (its run at commit "
+                      f"{p['run'].get('git_revision')})" for s, seed, path, p in kept})
+    write_json(args.results / "provenance.json", {**record(), "runs": runs_from})
     write_section(args.readme, markdown(summary))
     return 0
 
