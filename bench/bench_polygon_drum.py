@@ -6,8 +6,10 @@
 For each set, the clump model (-var model clump) runs first: the rotate
 protocol shortened to `settle` s of drop and `turns` turns at pi/30. The
 polygon model (-var model polygon) then runs the same protocol at the clump
-run's time step (-var dt_study, which the polygon model takes as given).
-Both on one core, one after the other, in this run on this machine. The
+run's time step (-var dt_study, which the polygon model takes as given),
+once for each clipping order of its overlap (-var clip ordered, the
+default, and facing; lammps_plugins/doc/pair_polygon_area.rst). All on one
+core, one after the other, in this run on this machine. The
 round set is not the same particle in the two models: the polygon model's
 are 32-gons (the study's), the clump model's one disc each (its default
 round_model disc).
@@ -34,6 +36,7 @@ sys.path.insert(0, str(ROOT))
 from workflows.engines.deck_runner import run_deck  # noqa: E402
 
 DECK = "decks/drum.in"
+CLIP_ORDERS = ("ordered", "facing")
 SECTIONS = ("Pair", "Neigh", "Comm", "Output", "Modify", "Other")
 LOOP = re.compile(r"^Loop time of (\S+) on \d+ procs for (\d+) steps with \d+ atoms", re.M)
 
@@ -54,23 +57,26 @@ def loop_breakdown(output: str) -> dict:
     return total
 
 
-def run_model(model: str, shapes: str, args, out_root: Path, dt: float | None) -> dict:
+def run_model(model: str, shapes: str, args, out_root: Path, dt: float | None, clip: str | None = None) -> dict:
     variables = {"model": model, "shapes": shapes, "preset": args.preset, "protocol": "rotate",
                  "settle": args.settle, "turns": args.turns, "seed": 1, "checkpoint_every": 0}
     if dt is not None:
         variables["dt_study"] = repr(dt)
-    run = run_deck(DECK, out_root / f"{shapes}_{model}", variables, timeout=6 * 3600)
+    if clip is not None:
+        variables["clip"] = clip
+    label = model if clip is None else f"{model} {clip}"
+    run = run_deck(DECK, out_root / f"{shapes}_{label.replace(' ', '_')}", variables, timeout=6 * 3600)
     # run.json gives an equal-style variable as its formula and its value
     step = float(json.loads((run.out / "run.json").read_text())["variables"]["dt"].split()[-1])
     particles = json.loads((run.out / "particles.json").read_text())["count"]
-    return {"model": model, "shapes": shapes, "dt": step, "particles": particles, **loop_breakdown(run.output)}
+    return {"model": label, "shapes": shapes, "dt": step, "particles": particles, **loop_breakdown(run.output)}
 
 
 def row(r: dict, base: dict) -> str:
     rate = r["particles"] * r["steps"] / r["loop_s"]
     ratio = rate / (base["particles"] * base["steps"] / base["loop_s"])
     parts = " ".join(f"{100 * r[s] / r['loop_s']:6.1f}" for s in SECTIONS)
-    return (f"{r['shapes']:10s} {r['model']:8s} {r['dt']:9.3g} {r['steps']:7d} {r['loop_s']:8.1f} "
+    return (f"{r['shapes']:10s} {r['model']:16s} {r['dt']:9.3g} {r['steps']:7d} {r['loop_s']:8.1f} "
             f"{rate:10.4g} {ratio:6.2f}  {parts}")
 
 
@@ -88,14 +94,14 @@ def main(argv=None) -> int:
         parser.error("--settle and --turns must be > 0")
 
     lines = [f"drum at preset {args.preset}: settle {args.settle} s, then {args.turns} turns at pi/30; "
-             "one core each, clump first, then polygon at the clump run's dt",
-             f"{'set':10s} {'model':8s} {'dt s':>9s} {'steps':>7s} {'loop s':>8s} {'p-steps/s':>10s} "
+             "one core each, clump first, then polygon (each clip order) at the clump run's dt",
+             f"{'set':10s} {'model':16s} {'dt s':>9s} {'steps':>7s} {'loop s':>8s} {'p-steps/s':>10s} "
              f"{'x clump':>6s}  " + " ".join(f"{s:>6s}" for s in SECTIONS) + "  (% of loop)"]
     print("\n".join(lines), flush=True)
     for shapes in args.shapes:
         clump = run_model("clump", shapes, args, args.out, None)
-        polygon = run_model("polygon", shapes, args, args.out, clump["dt"])
-        for r in (clump, polygon):
+        polygons = [run_model("polygon", shapes, args, args.out, clump["dt"], clip) for clip in CLIP_ORDERS]
+        for r in (clump, *polygons):
             lines.append(row(r, clump))
             print(lines[-1], flush=True)
     lines.append("(python bench/bench_polygon_drum.py " + " ".join(argv if argv is not None else sys.argv[1:]) + ")")

@@ -54,8 +54,10 @@ $(BUILD)/waltonbraunplugin.so: $(WALTON_BRAUN_SRC) physics/walton_braun/*.h $(CO
 POLYGON_SRC := physics/polygon/pair_polygon_area.cpp physics/polygon/fix_polygon_shape.cpp \
                physics/polygon/fix_nve_polygon.cpp physics/polygon/fix_polygon_orbit.cpp \
                physics/polygon/polygon_plugin.cpp $(COMMON_SRC)
+# (-fno-math-errno -fno-trapping-math change no result and inline sqrt; no
+# -march=native: the polygon drum ran 10-15 % slower with it, same bits)
 $(BUILD)/polygonplugin.so: $(POLYGON_SRC) physics/polygon/*.h $(COMMON_H) $(BUILD)/lammps_version.h
-	$(CXX) $(CXXFLAGS) -O3 -shared -o $@.tmp $(POLYGON_SRC) && mv $@.tmp $@
+	$(CXX) $(CXXFLAGS) -O3 -fno-math-errno -fno-trapping-math -shared -o $@.tmp $(POLYGON_SRC) && mv $@.tmp $@
 
 REGIONS_SRC := geometry/regions/region_chute_bed.cpp geometry/regions/region_block_rotated.cpp geometry/regions/regions_plugin.cpp
 # (-fno-semantic-interposition: the regions' helpers are called for every ball

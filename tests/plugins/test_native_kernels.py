@@ -14,7 +14,7 @@ ROOT = Path(__file__).resolve().parents[2]
 PLUGINS = ROOT / "lammps_plugins"
 
 CHECKS = {"test_retard_law": 34, "test_walton_braun_law": 17, "test_rpy_blocks": 11, "test_chute_bed_profile": 12,
-          "test_contact_law_batch": 8, "test_polygon_overlap": 29,
+          "test_contact_law_batch": 8, "test_polygon_overlap": 36,
           "test_polygon_clip_skip": 7}
 
 

@@ -113,6 +113,7 @@ def test_bulk_energies_are_exact_in_free_fall(out, model):
     ({"model": "clump", "disc_radius": 0.6, "spacing": 1.0}, "the disc spacing 0.01225 m is larger than the smallest particle"),
     ({"model": "clump", "spacing": 0.6}, "drum: -var spacing 0.6 is over twice the disc radius 0.25: the outline would have gaps"),
     ({"e": 0}, "drum: -var e must be in (0, 1], got 0"),
+    ({"clip": "sideways"}, "drum: -var clip must be ordered or facing, got sideways"),
 ])
 def test_bad_input_stops_before_any_run(refused, variables, message):
     code, output = refused(DECK, variables)

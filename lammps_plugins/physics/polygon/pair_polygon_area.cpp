@@ -52,18 +52,20 @@ void PairPolygonArea::allocate()
   TypeFlags::allocate(this, memory, atom->ntypes);
 }
 
-// pair_style polygon/area Y gamma mu [kt_ratio R] [contacts N] [walls GROUP]
+// pair_style polygon/area Y gamma mu [kt_ratio R] [contacts N] [walls GROUP] [clip ordered|facing]
 void PairPolygonArea::settings(int narg, char **arg)
 {
   const std::string style = "pair_style polygon/area";
   if (narg < 3 || narg % 2 == 0)
-    error->all(FLERR, "Illegal {} command: expected Y gamma mu [kt_ratio R] [contacts N] [walls GROUP]", style);
+    error->all(FLERR, "Illegal {} command: expected Y gamma mu [kt_ratio R] [contacts N] [walls GROUP] [clip ordered|facing]",
+               style);
   law.youngs = PluginArgs::positive(error, style + ": Y", arg[0]);
   law.gamma = PluginArgs::number(error, style + ": gamma", arg[1]);
   law.mu = PluginArgs::number(error, style + ": mu", arg[2]);
   if (law.gamma < 0.0) error->all(FLERR, "{}: gamma must be >= 0, got {}", style, arg[1]);
   if (law.mu < 0.0) error->all(FLERR, "{}: mu must be >= 0, got {}", style, arg[2]);
   law.kt_ratio = 1.0 / 3.0;
+  law.clip = ClipOrder::ordered;
   max_contacts = 48;
   walls.clear();
   for (int iarg = 3; iarg < narg; iarg += 2) {
@@ -73,8 +75,15 @@ void PairPolygonArea::settings(int narg, char **arg)
       law.kt_ratio = PluginArgs::number(error, style + ": kt_ratio", arg[iarg + 1]);
     else if (strcmp(arg[iarg], "contacts") == 0)
       max_contacts = static_cast<int>(PluginArgs::integer(error, style + ": contacts", arg[iarg + 1]));
-    else
-      error->all(FLERR, "{}: unknown keyword {} (use kt_ratio, contacts or walls)", style, arg[iarg]);
+    else if (strcmp(arg[iarg], "clip") == 0) {
+      if (strcmp(arg[iarg + 1], "ordered") == 0)
+        law.clip = ClipOrder::ordered;
+      else if (strcmp(arg[iarg + 1], "facing") == 0)
+        law.clip = ClipOrder::facing;
+      else
+        error->all(FLERR, "{}: clip must be ordered or facing, got {}", style, arg[iarg + 1]);
+    } else
+      error->all(FLERR, "{}: unknown keyword {} (use kt_ratio, contacts, walls or clip)", style, arg[iarg]);
   }
   if (law.kt_ratio < 0.0) error->all(FLERR, "{}: kt_ratio must be >= 0, got {}", style, law.kt_ratio);
   if (max_contacts < 1 || max_contacts > 1000)
@@ -120,16 +129,14 @@ double PairPolygonArea::init_one(int, int)
   return twice_the_largest_radius(atom, world);
 }
 
-const PairPolygonArea::Part *PairPolygonArea::parts_of(int i)
+const PreparedPolygon *PairPolygonArea::parts_of(int i)
 {
-  Part *own = placed + FixPolygonShape::MAX_PARTS * i;
+  PreparedPolygon *own = placed + FixPolygonShape::MAX_PARTS * i;
   if (placed_call[i] == call) return own;
   placed_call[i] = call;
   for (int k = 0; k < shape->parts(i); k++) {
     shape->world_part(i, k, own[k].outline);
-    enclosing_circle(own[k].outline.v, own[k].outline.n, own[k].centre, own[k].reach);
-    double area;
-    area_centroid(own[k].outline.v, own[k].outline.n, area, own[k].centroid);
+    prepare(own[k]);
   }
   return own;
 }
@@ -155,7 +162,7 @@ void PairPolygonArea::compute(int eflag, int vflag)
     delete[] placed;
     delete[] placed_call;
     nplaced = nall + nall / 4 + 16;
-    placed = new Part[static_cast<size_t>(FixPolygonShape::MAX_PARTS) * nplaced];
+    placed = new PreparedPolygon[static_cast<size_t>(FixPolygonShape::MAX_PARTS) * nplaced];
     placed_call = new int[nplaced];
     for (int k = 0; k < nplaced; k++) placed_call[k] = -1;
     call = 0;
@@ -176,7 +183,7 @@ void PairPolygonArea::compute(int eflag, int vflag)
     const int nold = static_cast<int>(old[0]);
     int nnew = 0;
     const int nown = shape->parts(i);
-    const Part *own = parts_of(i);
+    const PreparedPolygon *own = parts_of(i);
     const Body bi{{x[i][0], x[i][1]}, {v[i][0], v[i][1]}, omega[i][2]};
     const bool wall_i = mask[i] & wallbit;
     int *jlist = firstneigh[i];
@@ -188,7 +195,7 @@ void PairPolygonArea::compute(int eflag, int vflag)
       const double radsum = radius[i] + radius[j];
       if (dx * dx + dy * dy >= radsum * radsum) continue;
       const int nother = shape->parts(j);
-      const Part *other = parts_of(j);
+      const PreparedPolygon *other = parts_of(j);
       const Body bj{{x[j][0], x[j][1]}, {v[j][0], v[j][1]}, omega[j][2]};
       // a wall is a body of infinite mass: the contact's reduced mass is the particle's
       const double m_reduced = wall_i ? rmass[j] : wall_j ? rmass[i] : rmass[i] * rmass[j] / (rmass[i] + rmass[j]);
@@ -221,10 +228,8 @@ void PairPolygonArea::compute(int eflag, int vflag)
             c = given->c;
             xi = given->xi_out;
           } else {
-            c = i_first ? contact(law, own[a].outline, other[b].outline, own[a].centroid, other[b].centroid, bi,
-                                  bj, m_reduced, dt, xi)
-                        : contact(law, other[b].outline, own[a].outline, other[b].centroid, own[a].centroid, bj,
-                                  bi, m_reduced, dt, xi);
+            c = i_first ? contact(law, own[a], other[b], bi, bj, m_reduced, dt, xi)
+                        : contact(law, other[b], own[a], bj, bi, m_reduced, dt, xi);
             if (j < nlocal && !done[j]) {
               handed.push_back({i, b, a, inbox[j], xi_in, xi, c});
               inbox[j] = static_cast<int>(handed.size()) - 1;
@@ -278,6 +283,8 @@ void PairPolygonArea::write_restart_settings(FILE *fp)
   int n = static_cast<int>(walls.size());
   fwrite(&n, sizeof(int), 1, fp);
   fwrite(walls.data(), sizeof(char), n, fp);
+  const int facing = law.clip == ClipOrder::facing;
+  fwrite(&facing, sizeof(int), 1, fp);
 }
 
 void PairPolygonArea::read_restart_settings(FILE *fp)
@@ -295,7 +302,10 @@ void PairPolygonArea::read_restart_settings(FILE *fp)
   walls.assign(n, ' ');
   if (comm->me == 0 && n) utils::sfread(FLERR, walls.data(), sizeof(char), n, fp, nullptr, error);
   MPI_Bcast(walls.data(), n, MPI_CHAR, 0, world);
-  law = {values[0], values[1], values[2], values[3]};
+  int facing = 0;
+  if (comm->me == 0) utils::sfread(FLERR, &facing, sizeof(int), 1, fp, nullptr, error);
+  MPI_Bcast(&facing, 1, MPI_INT, 0, world);
+  law = {values[0], values[1], values[2], values[3], facing ? ClipOrder::facing : ClipOrder::ordered};
 }
 
 double PairPolygonArea::memory_usage()

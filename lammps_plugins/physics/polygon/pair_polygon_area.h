@@ -2,7 +2,7 @@
  * particles (seeds/002_*.txt, section 2.1, eqs. 1-2; polygon_contact_law.h),
  * on the outlines of fix polygon/shape. See doc/pair_polygon_area.rst.
  *
- *   pair_style polygon/area Y gamma mu [kt_ratio R] [contacts N] [walls GROUP]
+ *   pair_style polygon/area Y gamma mu [kt_ratio R] [contacts N] [walls GROUP] [clip ordered|facing]
  *   pair_coeff * *
  *
  * The atoms of GROUP are walls: bodies of infinite mass (a contact's
@@ -58,18 +58,13 @@ class PairPolygonArea : public Pair {
   class FixPolygonShape *shape;
   double *scratch;    // one atom's new records
 
-  // An atom's parts in world coordinates, with the circle about their
-  // corners' mean and their centroid, found once per force call on first
-  // use: an atom meets several neighbours, each from both sides.
-  struct Part {
-    PolygonContact::Polygon outline;
-    PolygonContact::Vec2 centre, centroid;
-    double reach;
-  };
-  Part *placed;          // MAX_PARTS per atom, local and ghost
+  // An atom's parts in world coordinates, prepared for the clip (circle,
+  // centroid, size) once per force call on first use: an atom meets several
+  // neighbours, each from both sides.
+  PolygonContact::PreparedPolygon *placed;    // MAX_PARTS per atom, local and ghost
   int *placed_call;      // the force call an atom's entry was placed in
   int nplaced, call;
-  const Part *parts_of(int i);
+  const PolygonContact::PreparedPolygon *parts_of(int i);
 
   // A contact between two owned atoms is met from both sides with the same
   // arithmetic (above): the first side hands its result to the second

@@ -49,6 +49,7 @@ struct Params {
   double gamma;       // damping constant of eq. 2
   double mu;          // Coulomb friction (Table 1: 0.5)
   double kt_ratio;    // tangential spring / normal stiffness (1/3, above)
+  ClipOrder clip = ClipOrder::ordered;    // the overlap's clipping order (polygon_overlap.h)
 };
 
 struct Body {
@@ -94,18 +95,17 @@ inline Vec2 contact_normal(const Overlap &o, Vec2 c1, Vec2 c2)
 
 // The force between part p1 (of particle b1) and part p2 (of b2), with the
 // tangential slip xi (the contact's history, 0 when it begins) advanced by dt.
-// m_reduced = m1 m2 / (m1 + m2) of the particles.
-// c1 and c2 are the parts' centroids (area_centroid), which orient the normal.
-inline ContactForce contact(const Params &prm, const Polygon &p1, const Polygon &p2, Vec2 c1, Vec2 c2,
+// m_reduced = m1 m2 / (m1 + m2) of the particles. The parts' centroids orient the normal.
+inline ContactForce contact(const Params &prm, const PreparedPolygon &p1, const PreparedPolygon &p2,
                             const Body &b1, const Body &b2, double m_reduced, double dt, double &xi)
 {
   ContactForce f;
-  const Overlap o = overlap(p1, p2);
+  const Overlap o = overlap(p1, p2, prm.clip);
   if (o.n == 0 || o.area <= 0.0) {
     xi = 0.0;
     return f;
   }
-  const Vec2 n = contact_normal(o, c1, c2);
+  const Vec2 n = contact_normal(o, p1.centroid, p2.centroid);
   const Vec2 t{-n.y, n.x};
   const Vec2 P = o.centroid;
   const double r1 = norm(P - b1.com), r2 = norm(P - b2.com);
@@ -145,11 +145,7 @@ inline ContactForce contact(const Params &prm, const Polygon &p1, const Polygon 
 inline ContactForce contact(const Params &prm, const Polygon &p1, const Polygon &p2, const Body &b1, const Body &b2,
                             double m_reduced, double dt, double &xi)
 {
-  double a1, a2;
-  Vec2 c1, c2;
-  area_centroid(p1.v, p1.n, a1, c1);
-  area_centroid(p2.v, p2.n, a2, c2);
-  return contact(prm, p1, p2, c1, c2, b1, b2, m_reduced, dt, xi);
+  return contact(prm, prepared(p1), prepared(p2), b1, b2, m_reduced, dt, xi);
 }
 
 }    // namespace PolygonContact

@@ -25,6 +25,17 @@
  * outside (s < 0), so its denominator s_in - s_out > 0 never vanishes, even
  * for nearly parallel edges.
  *
+ * The clipping goes round Q's edges in order, from edge 0 (ClipOrder::
+ * ordered) or from the edge facing P (ClipOrder::facing): the one the line
+ * from Q's centre to P's leaves through. Its line cuts P down to the contact
+ * at once, and the circle found again about what is left clears most of the
+ * other edges; from edge 0 each edge facing P's side cuts a sliver off the
+ * whole of P. The two orders give the same overlap up to round-off.
+ *
+ * A particle meets several neighbours: PreparedPolygon holds what the clip
+ * needs of a polygon besides its corners (the circle about its corners, its
+ * centroid, its size), found once per placement.
+ *
  * Polygons are counter-clockwise; at most MAX_VERTICES corners each.
  */
 
@@ -151,6 +162,18 @@ inline bool wholly_inside(Vec2 centre, double reach, Vec2 a, Vec2 b)
   return cross(d, centre - a) / len - reach > margin;
 }
 
+// The edge of q that the ray from `from` towards `to` leaves q through; 0 when
+// none is found (`to` at `from`, or a degenerate q).
+inline int facing_edge(const Polygon &q, Vec2 from, Vec2 to)
+{
+  const Vec2 u = to - from;
+  for (int e = 0; e < q.n; e++) {
+    const Vec2 a = q.v[e] - from, b = q.v[e + 1 == q.n ? 0 : e + 1] - from;
+    if (cross(u, a) < 0.0 && cross(u, b) >= 0.0 && dot(u, a + b) > 0.0) return e;
+  }
+  return 0;
+}
+
 // the larger side of the polygon's bounding box
 inline double extent(const Polygon &p)
 {
@@ -194,15 +217,42 @@ inline void measure_overlap(Overlap &o)
     }
 }
 
+enum class ClipOrder { ordered, facing };
+
+// What the clip needs of a polygon besides its corners, found once.
+struct PreparedPolygon {
+  Polygon outline;
+  Vec2 centre{0.0, 0.0};      // the circle about its corners' mean ...
+  double reach = 0.0;         // ... out to the farthest corner
+  Vec2 centroid{0.0, 0.0};    // of its area
+  double size = 0.0;          // extent(outline)
+};
+
+inline void prepare(PreparedPolygon &p)
+{
+  enclosing_circle(p.outline.v, p.outline.n, p.centre, p.reach);
+  double area;
+  area_centroid(p.outline.v, p.outline.n, area, p.centroid);
+  p.size = extent(p.outline);
+}
+
+inline PreparedPolygon prepared(const Polygon &outline)
+{
+  PreparedPolygon p;
+  p.outline = outline;
+  prepare(p);
+  return p;
+}
+
 // The overlap of convex counter-clockwise polygons p and q.
-inline Overlap overlap(const Polygon &p, const Polygon &q)
+inline Overlap overlap(const PreparedPolygon &p, const PreparedPolygon &q, ClipOrder order = ClipOrder::ordered)
 {
   Overlap o;
   Vec2 buf[2][MAX_OVERLAP];
   int lab[2][MAX_OVERLAP];
-  int n = p.n, cur = 0, start = 0;
+  int n = p.outline.n, cur = 0, start = 0;
   for (int i = 0; i < n; i++) {
-    buf[0][i] = p.v[i];
+    buf[0][i] = p.outline.v[i];
     lab[0][i] = i;
   }
   // An edge line of Q that the working polygon lies wholly inside of is
@@ -212,12 +262,13 @@ inline Overlap overlap(const Polygon &p, const Polygon &q)
   // A clipped polygon lies inside the one it was clipped from, so a circle
   // that held an earlier one holds it too: the circle is found again only
   // once a third of the corners it was found for are gone.
-  Vec2 centre;
-  double reach;
-  enclosing_circle(buf[0], n, centre, reach);
+  Vec2 centre = p.centre;
+  double reach = p.reach;
   int circled = n;
-  for (int e = 0; e < q.n && n > 0; e++) {
-    const Vec2 a = q.v[e], b = q.v[e + 1 == q.n ? 0 : e + 1];
+  const Polygon &qo = q.outline;
+  const int first = order == ClipOrder::facing ? facing_edge(qo, q.centre, p.centre) : 0;
+  for (int step = 0, e = first; step < qo.n && n > 0; step++, e = e + 1 == qo.n ? 0 : e + 1) {
+    const Vec2 a = qo.v[e], b = qo.v[e + 1 == qo.n ? 0 : e + 1];
     if (wholly_inside(centre, reach, a, b)) {
       start = start + 1 == n ? 0 : start + 1;
       continue;
@@ -234,7 +285,7 @@ inline Overlap overlap(const Polygon &p, const Polygon &q)
   // corner that touches the other outline leaves one, labelled with the
   // other polygon, which would count the touch as two crossings
   if (n == 0) return o;
-  const double tol = 1e-12 * (extent(p) + extent(q));
+  const double tol = 1e-12 * (p.size + q.size);
   o.n = 0;
   for (int step = 0; step < n; step++) {
     const int i = (start + step) % n, next = (start + step + 1) % n;
@@ -244,6 +295,11 @@ inline Overlap overlap(const Polygon &p, const Polygon &q)
   }
   measure_overlap(o);
   return o;
+}
+
+inline Overlap overlap(const Polygon &p, const Polygon &q, ClipOrder order = ClipOrder::ordered)
+{
+  return overlap(prepared(p), prepared(q), order);
 }
 
 }    // namespace PolygonContact

@@ -1,7 +1,7 @@
 // overlap() skips the edge lines of Q that the working polygon lies wholly
 // inside of (polygon_overlap.h). Its result must be the same to the bit as
-// clipping against every edge in turn, the plain Sutherland-Hodgman loop
-// below: every field of the overlap (corners, their labels, area, centroid,
+// clipping against every edge in turn, in the same order (from edge 0, or
+// from the edge facing p), the plain Sutherland-Hodgman loop below: every field of the overlap (corners, their labels, area, centroid,
 // crossings) compared with ==, over contacts of every depth between the
 // study's shapes (32-gons, irregular polygons, the drum's trapezoids), near
 // and far from the origin, touching corners and shared edges.
@@ -44,7 +44,7 @@ static int clip_every_vertex(const Vec2 *v, const int *leaving, int n, Vec2 a, V
   return m;
 }
 
-static Overlap overlap_every_edge(const Polygon &p, const Polygon &q)
+static Overlap overlap_every_edge(const Polygon &p, const Polygon &q, ClipOrder order)
 {
   Overlap o;
   Vec2 buf[2][MAX_OVERLAP];
@@ -54,7 +54,9 @@ static Overlap overlap_every_edge(const Polygon &p, const Polygon &q)
     buf[0][i] = p.v[i];
     lab[0][i] = i;
   }
-  for (int e = 0; e < q.n && n > 0; e++) {
+  const int first = order == ClipOrder::facing ? facing_edge(q, prepared(q).centre, prepared(p).centre) : 0;
+  for (int step = 0; step < q.n && n > 0; step++) {
+    const int e = (first + step) % q.n;
     n = clip_every_vertex(buf[cur], lab[cur], n, q.v[e], q.v[(e + 1) % q.n], e, buf[1 - cur], lab[1 - cur]);
     cur = 1 - cur;
   }
@@ -66,6 +68,18 @@ static Overlap overlap_every_edge(const Polygon &p, const Polygon &q)
   }
   measure_overlap(o);    // unchanged by the skip: shared
   return o;
+}
+
+static bool same_bits(const Overlap &a, const Overlap &b);
+
+// the skip gives the bits of clipping every edge, in both orders
+static bool skip_exact(const Polygon &p, const Polygon &q)
+{
+  bool ok = true;
+  for (ClipOrder order : {ClipOrder::ordered, ClipOrder::facing})
+    ok = ok && same_bits(overlap(p, q, order), overlap_every_edge(p, q, order)) &&
+         same_bits(overlap(q, p, order), overlap_every_edge(q, p, order));
+  return ok;
 }
 
 static bool same_bits(const Overlap &a, const Overlap &b)
@@ -117,9 +131,8 @@ static bool pairs_agree(std::mt19937_64 &rng, int trials, int n1, int n2, double
     const Vec2 c2{c1.x + gap * std::cos(dir), c1.y + gap * std::sin(dir)};
     const Polygon p = n1 == 32 ? regular(32, 0.0123, c1, 2.0 * M_PI * u(rng)) : irregular(rng, n1, 0.0123, c1);
     const Polygon q = n2 == 32 ? regular(32, 0.0121, c2, 2.0 * M_PI * u(rng)) : irregular(rng, n2, 0.0121, c2);
-    const Overlap a = overlap(p, q), b = overlap(q, p);
-    ok = ok && same_bits(a, overlap_every_edge(p, q)) && same_bits(b, overlap_every_edge(q, p));
-    overlapping += a.n > 0;
+    ok = ok && skip_exact(p, q);
+    overlapping += overlap(p, q).n > 0;
   }
   return ok;
 }
@@ -143,7 +156,7 @@ int main()
     const double a = 2.0 * M_PI * (k + u(rng)) / 40, r = 0.5 - 0.0123 + 0.004 * u(rng);
     const Polygon g = regular(32, 0.0123, {r * std::cos(a), r * std::sin(a)}, u(rng));
     const Polygon w = trapezoid(40, k, 0.5, 0.0245);
-    walls = walls && same_bits(overlap(g, w), overlap_every_edge(g, w)) && same_bits(overlap(w, g), overlap_every_edge(w, g));
+    walls = walls && skip_exact(g, w);
   }
   check(walls, "32-gons on the drum's trapezoids: the same bits");
 
@@ -152,8 +165,7 @@ int main()
   const Polygon sq = regular(4, 1.0, {0, 0}, M_PI / 4), big = regular(32, 5.0, {0.1, 0.2}, 0.3);
   const Polygon corner = regular(4, 1.0, {std::sqrt(2.0), 0}, 0.0), beside = regular(4, 1.0, {std::sqrt(2.0), 0}, M_PI / 4);
   for (const Polygon *q : {&corner, &beside, &big, &sq})
-    exact = exact && same_bits(overlap(sq, *q), overlap_every_edge(sq, *q)) &&
-            same_bits(overlap(*q, sq), overlap_every_edge(*q, sq));
+    exact = exact && skip_exact(sq, *q);
   check(exact, "touching corner, shared edge, nested, identical: the same bits");
   return NativeTest::finish();
 }

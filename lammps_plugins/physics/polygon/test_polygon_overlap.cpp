@@ -17,6 +17,7 @@
 #include "test_polygon_shapes.h"
 
 #include <cmath>
+#include <string>
 #include <cstdio>
 #include <cstdlib>
 #include <algorithm>
@@ -166,8 +167,9 @@ int main()
   check(overlap(box(0, 0, 1, 1), box(1.5, 0, 2.5, 1)).n == 0, "disjoint squares: no overlap");
   check(overlap(box(0, 0, 1, 1), box(1.0, 0, 2.0, 1)).area == 0.0, "squares sharing an edge: zero area");
 
-  // --- random study-002 shapes against the triangulation and the edge pairs
-  {
+  // --- random study-002 shapes against the triangulation and the edge pairs, in both clipping orders
+  for (ClipOrder order : {ClipOrder::ordered, ClipOrder::facing}) {
+    const std::string shapes = order == ClipOrder::ordered ? "random shapes, from edge 0: " : "random shapes, from the facing edge: ";
     std::mt19937_64 rng(20261224);
     std::uniform_real_distribution<double> u(0.0, 1.0);
     double worst_area = 0.0, worst_centroid = 0.0, worst_crossing = 0.0, worst_symmetry = 0.0;
@@ -179,7 +181,7 @@ int main()
       const Polygon q = irregular(rng, n2, 0.5 + u(rng), {d * std::cos(a) + 1e3, d * std::sin(a) - 2e3});
       Polygon pm = p;    // far from the origin too: the sums about the first vertex keep their digits
       for (int i = 0; i < pm.n; i++) pm.v[i] = pm.v[i] + Vec2{1e3, -2e3};
-      const Overlap o = overlap(pm, q), r = overlap(q, pm);
+      const Overlap o = overlap(pm, q, order), r = overlap(q, pm, order);
       double area;
       Vec2 centroid;
       reference_overlap(pm, q, area, centroid);
@@ -209,15 +211,15 @@ int main()
         for (size_t j = i + 1; j < edges.size(); j++) widest = std::fmax(widest, norm(edges[j] - edges[i]));
       if (!close(norm(o.s2 - o.s1), widest, 1e-9)) chord_mismatch++;
     }
-    std::printf("     %d overlapping pairs: area %.1e, centroid %.1e, crossing %.1e, symmetry %.1e\n", counted,
-                worst_area, worst_centroid, worst_crossing, worst_symmetry);
-    check(counted > 1000, "random shapes: more than 1000 of 2000 pairs overlap");
-    check(worst_area < 1e-9, "random shapes: area agrees with the triangulation to 1e-9 (of max(A, 1e-3 size^2))");
-    check(worst_centroid < 1e-9, "random shapes: centroid agrees with the triangulation to 1e-9 size (A > 1e-6)");
-    check(worst_symmetry < 1e-9, "random shapes: area of p n q equals that of q n p");
-    check(count_mismatch == 0, "random shapes: as many crossings as edge pairs that cross");
-    check(worst_crossing < 1e-9, "random shapes: each crossing lies on an edge-pair intersection");
-    check(chord_mismatch == 0, "random shapes: S1 S2 is the widest pair of crossings");
+    std::printf("     %s%d overlapping pairs: area %.1e, centroid %.1e, crossing %.1e, symmetry %.1e\n", shapes.c_str(),
+                counted, worst_area, worst_centroid, worst_crossing, worst_symmetry);
+    check(counted > 1000, (shapes + "more than 1000 of 2000 pairs overlap").c_str());
+    check(worst_area < 1e-9, (shapes + "area agrees with the triangulation to 1e-9 (of max(A, 1e-3 size^2))").c_str());
+    check(worst_centroid < 1e-9, (shapes + "centroid agrees with the triangulation to 1e-9 size (A > 1e-6)").c_str());
+    check(worst_symmetry < 1e-9, (shapes + "area of p n q equals that of q n p").c_str());
+    check(count_mismatch == 0, (shapes + "as many crossings as edge pairs that cross").c_str());
+    check(worst_crossing < 1e-9, (shapes + "each crossing lies on an edge-pair intersection").c_str());
+    check(chord_mismatch == 0, (shapes + "S1 S2 is the widest pair of crossings").c_str());
   }
 
   // --- a corner exactly on an edge: the triangle's apex touches the square's top edge from inside

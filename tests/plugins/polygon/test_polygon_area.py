@@ -1,7 +1,8 @@
 """pair_style polygon/area, fix polygon/shape, fix nve/polygon (study 002's polygonal DEM, section 2.1).
 
 Through decks/validation/polygon_forces.in, against:
-* a peer built on shapely (GEOS), sharing no code with the plugin: each part
+* a peer built on shapely (GEOS), sharing no code with the plugin, in both
+  clipping orders (pair_style ... clip ordered|facing): each part
   pair's overlap area, centroid and outline crossings, then eqs. 1-2, the
   tangential dashpot (the spring starts unstretched) and the torques, summed
   per particle, for a scene of convex particles and three-part L-shaped
@@ -10,7 +11,8 @@ Through decks/validation/polygon_forces.in, against:
   g (sin - mu cos) above it, at g sin without friction;
 * Newton's third law and the balance of torques about the origin;
 * two ranks against one, after 400 steps with the tangential springs loaded;
-* a restart in the middle against a run without a break (the same bytes);
+* a restart in the middle against a run without a break (the same bytes),
+  in both clipping orders (the order comes back from the restart file);
 * bad scenes and bad styles, refused with the message a user reads.
 """
 
@@ -129,9 +131,10 @@ def run_scene(tmp_path, sc, name="run", nprocs=1, **variables):
     return np.loadtxt(out / "forces.txt", skiprows=9)
 
 
-def test_forces_and_torques_match_a_shapely_peer(tmp_path):
+@pytest.mark.parametrize("clip", ["ordered", "facing"])
+def test_forces_and_torques_match_a_shapely_peer(tmp_path, clip):
     sc = scene()
-    table = run_scene(tmp_path, sc)
+    table = run_scene(tmp_path, sc, clip=clip)
     expected = peer_forces(sc)
     touching = np.abs(expected[:, :2]).sum(axis=1) > 0
     assert touching.sum() >= 15, "most particles of the scene should touch a neighbour"
@@ -183,6 +186,7 @@ def test_a_bad_scene_is_refused_by_name(tmp_path, parts, message):
     ({"Y": -1}, "pair_style polygon/area: Y must be > 0, got -1"),
     ({"gamma": -0.1}, "pair_style polygon/area: gamma must be >= 0, got -0.1"),
     ({"density": 0}, "Fix polygon/shape: density must be > 0, got 0"),
+    ({"clip": "sideways"}, "pair_style polygon/area: clip must be ordered or facing, got sideways"),
 ])
 def test_bad_parameters_are_refused_by_name(tmp_path, variables, message):
     with pytest.raises(DeckError) as caught:
@@ -190,16 +194,26 @@ def test_bad_parameters_are_refused_by_name(tmp_path, variables, message):
     assert message in str(caught.value)
 
 
-def test_a_restart_continues_the_run_exactly(tmp_path):
-    """theta, the inertia and every tangential spring come back from the restart file."""
+@pytest.mark.parametrize("clip", ["ordered", "facing"])
+def test_a_restart_continues_the_run_exactly(tmp_path, clip):
+    """theta, the inertia, every tangential spring and the clip order come back from the restart file."""
     path = tmp_path / "scene.json"
     path.write_text(json.dumps(scene(seed=7)))
     deck = "tests/plugins/polygon/polygon_restart.in"
     out = tmp_path / "restart"
-    run_deck(deck, out, {"mode": "write", "shapes": path})
+    run_deck(deck, out, {"mode": "write", "shapes": path, "clip": clip})
     run_deck(deck, out, {"mode": "read", "shapes": path})
     assert (out / "end.read").read_bytes().split(b"ITEM: ATOMS")[1] == \
         (out / "end.write").read_bytes().split(b"ITEM: ATOMS")[1]
+
+
+def test_the_clip_orders_agree_to_round_off_and_differ_in_bits(tmp_path):
+    """Both orders give the same forces to round-off, and not the same bits (the restart test can tell them)."""
+    sc = scene(seed=7)
+    ordered = run_scene(tmp_path, sc, "ordered", steps=200)
+    facing = run_scene(tmp_path, sc, "facing", steps=200, clip="facing")
+    np.testing.assert_allclose(facing, ordered, rtol=1e-9, atol=1e-9 * np.abs(ordered).max())
+    assert not np.array_equal(facing, ordered)
 
 
 def _incline(tmp_path, tilt, mu=MU):
