@@ -46,10 +46,29 @@ NONCONVEX_AREA_SHARE = 0.62
 SHAPE_SETS = ("round", "convex", "nonconvex")
 
 
+def _following(a: np.ndarray) -> np.ndarray:
+    """Each corner's successor: np.roll(a, -1, axis=0), without its overhead (the rejection loops
+    below call it hundreds of thousands of times)."""
+    return np.concatenate((a[1:], a[:1]))
+
+
+def _preceding(a: np.ndarray) -> np.ndarray:
+    """Each corner's predecessor: np.roll(a, 1, axis=0)."""
+    return np.concatenate((a[-1:], a[:-1]))
+
+
 def polygon_area(corners: np.ndarray) -> float:
     """Signed area (positive counter-clockwise), the shoelace formula."""
     x, y = corners[:, 0], corners[:, 1]
-    return 0.5 * float(np.dot(x, np.roll(y, -1)) - np.dot(np.roll(x, -1), y))
+    return 0.5 * float(np.dot(x, _following(y)) - np.dot(_following(x), y))
+
+
+def _edge_fan(corners: np.ndarray):
+    """x0, y0, x1, y1 of each edge, its cross product and the area (the triangle fan with the origin)."""
+    x0, y0 = corners[:, 0], corners[:, 1]
+    x1, y1 = _following(x0), _following(y0)
+    cross = x0 * y1 - x1 * y0
+    return x0, y0, x1, y1, cross, 0.5 * cross.sum()
 
 
 def polygon_moments(corners: np.ndarray) -> tuple[float, np.ndarray, np.ndarray]:
@@ -59,10 +78,7 @@ def polygon_moments(corners: np.ndarray) -> tuple[float, np.ndarray, np.ndarray]
     fan of each edge with the origin (Steger 1996, "On the calculation of
     arbitrary moments of polygons"), shifted to the centroid.
     """
-    x0, y0 = corners[:, 0], corners[:, 1]
-    x1, y1 = np.roll(x0, -1), np.roll(y0, -1)
-    cross = x0 * y1 - x1 * y0
-    area = 0.5 * cross.sum()
+    x0, y0, x1, y1, cross, area = _edge_fan(corners)
     cx = ((x0 + x1) * cross).sum() / (6.0 * area)
     cy = ((y0 + y1) * cross).sum() / (6.0 * area)
     ixx = ((y0 * y0 + y0 * y1 + y1 * y1) * cross).sum() / 12.0
@@ -73,14 +89,16 @@ def polygon_moments(corners: np.ndarray) -> tuple[float, np.ndarray, np.ndarray]
 
 
 def centred(corners: np.ndarray) -> np.ndarray:
-    _, c, _ = polygon_moments(corners)
+    """The corners about the centroid (polygon_moments' centroid, without the second moments)."""
+    x0, y0, x1, y1, cross, area = _edge_fan(corners)
+    c = np.array([((x0 + x1) * cross).sum() / (6.0 * area), ((y0 + y1) * cross).sum() / (6.0 * area)])
     return corners - c
 
 
 def internal_angles(corners: np.ndarray) -> np.ndarray:
     """Internal angles [rad] of a counter-clockwise polygon (> pi at reflex corners)."""
-    before = np.roll(corners, 1, axis=0) - corners
-    after = np.roll(corners, -1, axis=0) - corners
+    before = _preceding(corners) - corners
+    after = _following(corners) - corners
     turn = np.arctan2(after[:, 0] * before[:, 1] - after[:, 1] * before[:, 0],
                       (before * after).sum(axis=1))
     return np.where(turn < 0, turn + 2 * math.pi, turn)
