@@ -11,7 +11,8 @@ def test_a_record_holds_command_commit_machine_date_and_inputs():
     r = record()
     assert {"command", "written_at_commit", "tree_dirty", "machine", "written", "inputs"} <= r.keys()
     assert r["machine"]["cores"] >= 1 and r["written"][:2] == "20"
-    assert "decks/chute.in" in r["inputs"] and all(p.split("/")[0] in INPUT_ROOTS for p in r["inputs"])
+    assert "decks/chute.in" in r["inputs"] and "workflows/geometry/drum_shapes.py" in r["inputs"]
+    assert all(any(p.startswith(root + "/") for root in INPUT_ROOTS) for p in r["inputs"])
 
 
 def test_unchanged_inputs_are_not_stale_and_a_changed_blob_is_named():

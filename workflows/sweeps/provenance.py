@@ -4,7 +4,8 @@ A product (results/<study>/<spec>/provenance.json) records the command that
 wrote it, the commits its runs ran at and whether the tree was dirty, the
 machine (CPU model, cores), the date, and its inputs: the git blob of every
 file under INPUT_ROOTS (the decks and their includes, the plugins, the
-analyses) when it was written. ``changed_inputs`` lists the input files whose
+analyses, and the scene generators the decks run: workflows/geometry makes
+the drum's particles) when it was written. ``changed_inputs`` lists the input files whose
 content differs now, so the scorecard can call a product stale.
 """
 
@@ -20,7 +21,7 @@ from pathlib import Path
 from workflows.engines.deck_runner import PROJECT_ROOT
 
 # what a run reads: its deck and includes, the plugins LAMMPS loads, the analyses of its index
-INPUT_ROOTS = ("decks", "lammps_plugins", "postprocess")
+INPUT_ROOTS = ("decks", "lammps_plugins", "postprocess", "workflows/geometry")
 
 
 def _git(*args: str) -> str:
