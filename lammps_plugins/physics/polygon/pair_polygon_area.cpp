@@ -27,6 +27,8 @@ using namespace LAMMPS_NS;
 using namespace PolygonContact;
 
 static const char HISTORY_ID[] = "POLYGON_AREA_HISTORY";
+// precedes the clip order in a restart file ("POLY" in ASCII)
+static constexpr int CLIP_MARKER = 0x504F4C59;
 
 PairPolygonArea::PairPolygonArea(LAMMPS *lmp) :
     Pair(lmp), law{0.0, 0.0, 0.0, 1.0 / 3.0}, max_contacts(48), wallbit(0), history(nullptr), shape(nullptr),
@@ -283,7 +285,8 @@ void PairPolygonArea::write_restart_settings(FILE *fp)
   int n = static_cast<int>(walls.size());
   fwrite(&n, sizeof(int), 1, fp);
   fwrite(walls.data(), sizeof(char), n, fp);
-  const int facing = law.clip == ClipOrder::facing;
+  const int marker = CLIP_MARKER, facing = law.clip == ClipOrder::facing;
+  fwrite(&marker, sizeof(int), 1, fp);
   fwrite(&facing, sizeof(int), 1, fp);
 }
 
@@ -302,8 +305,17 @@ void PairPolygonArea::read_restart_settings(FILE *fp)
   walls.assign(n, ' ');
   if (comm->me == 0 && n) utils::sfread(FLERR, walls.data(), sizeof(char), n, fp, nullptr, error);
   MPI_Bcast(walls.data(), n, MPI_CHAR, 0, world);
+  // the clip order follows a marker; a file written before the order existed
+  // has the type flags there instead, and was clipped from edge 0
   int facing = 0;
-  if (comm->me == 0) utils::sfread(FLERR, &facing, sizeof(int), 1, fp, nullptr, error);
+  if (comm->me == 0) {
+    int marker = 0;
+    utils::sfread(FLERR, &marker, sizeof(int), 1, fp, nullptr, error);
+    if (marker == CLIP_MARKER)
+      utils::sfread(FLERR, &facing, sizeof(int), 1, fp, nullptr, error);
+    else if (fseek(fp, -static_cast<long>(sizeof(int)), SEEK_CUR) != 0)
+      error->one(FLERR, "Pair polygon/area: cannot step back in the restart file: {}", utils::getsyserror());
+  }
   MPI_Bcast(&facing, 1, MPI_INT, 0, world);
   law = {values[0], values[1], values[2], values[3], facing ? ClipOrder::facing : ClipOrder::ordered};
 }
